@@ -1,0 +1,3 @@
+rub_add_library(elements
+  SOURCES src/factory.cpp src/schedule.cpp
+  PUBLIC_DEPS rub::model)

@@ -1,0 +1,3 @@
+rub_add_library(timedomain
+  SOURCES src/marcher.cpp
+  PUBLIC_DEPS rub::elements)

@@ -1,0 +1,96 @@
+#pragma once
+// Marcher: the adaptive implicit time marcher of rubtm (DESIGN.md, "The time
+// marcher"). Generalised-alpha (Chung & Hulbert) with HHT-alpha and Newmark
+// average acceleration as parameter choices, for
+//   M a + C(omega) v + K(omega) q = sum of element forces,
+// where the linear elements (damping, gyroscopics) are folded into C and K, and
+// Newton iterates on the DOFs of the non-linear elements only.
+//
+// Public API used by rubtm (through libs/cases) and by libs/harmonic (for the
+// monodromy matrix by shooting). Nothing here knows an element class by name.
+
+#include <Eigen/Core>
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "rub/elements/element.hpp"
+#include "rub/elements/schedule.hpp"
+#include "rub/model/linear_model.hpp"
+
+namespace rub {
+
+enum class Scheme { generalized_alpha, hht, newmark };
+
+struct MarcherOptions {
+  Scheme scheme = Scheme::generalized_alpha;
+  double rho_inf = 0.9;      // spectral radius at infinite frequency, [0, 1]
+  double tolerance = 1e-6;   // local error tolerance on displacement (relative + absolute)
+  double dt_max = 1e-4;      // s
+  double dt_min = 1e-10;     // s: below this the run stops with "step collapse"
+  double dt_initial = 0.0;   // s; 0: dt_max / 16
+  bool adaptive = true;      // false: fixed step dt_max (used for shooting)
+  bool condensed_newton = true;  // false: full Newton, a factorisation per iteration (benchmark)
+  int max_newton_iterations = 25;
+  void validate() const;     // throws InputError naming the [timedomain] key
+};
+
+struct MarcherSummary {
+  std::string status = "ok";  // "ok" | "step collapse" | "interrupted" | "diverged" | "element failure"
+  std::string message;
+  long steps = 0;
+  long rejected_steps = 0;
+  long newton_iterations = 0;
+  long factorizations = 0;
+  double t_end = 0.0;
+  double wall_time_s = 0.0;
+  bool ok() const { return status == "ok"; }
+  std::string brief() const;
+};
+
+// One accepted state, handed to observers after each accepted step.
+struct MarchPoint {
+  Instant instant;
+  const Eigen::VectorXd* q;
+  const Eigen::VectorXd* v;
+  const Eigen::VectorXd* a;
+};
+
+class Marcher {
+ public:
+  // model, elements and schedule must outlive the marcher.
+  Marcher(const LinearModel& model, std::vector<const Element*> elements,
+          const SpeedSchedule& schedule, MarcherOptions options);
+  ~Marcher();
+
+  // Sets the state at time t; element histories restart from initial_history().
+  void set_state(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v);
+  // Marches to t_end. `on_step` (may be empty) is called after every accepted
+  // step with the state at the step's start and end, for output interpolation;
+  // `stop` (may be null) is polled after each step: when set, returns with
+  // status "interrupted" at the end of the current step.
+  using StepObserver = std::function<void(const MarchPoint& from, const MarchPoint& to)>;
+  MarcherSummary advance_to(double t_end, const StepObserver& on_step = {},
+                            const std::atomic<bool>* stop = nullptr);
+
+  double time() const;
+  const Eigen::VectorXd& q() const;
+  const Eigen::VectorXd& v() const;
+  const Eigen::VectorXd& a() const;
+  // Committed history of element i (null for a history-free element).
+  const History* history(size_t element) const;
+
+  // Complete marcher state (time, q, v, a, step size, histories, counters) for
+  // checkpoints; restore() continues exactly where save() left off.
+  std::vector<double> save() const;
+  void restore(std::span<const double> state);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rub
