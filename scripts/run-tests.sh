@@ -8,4 +8,4 @@ cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
-ctest --test-dir build --output-on-failure --no-tests=error -LE long -j"$(nproc)"
+ctest --test-dir build --output-on-failure --no-tests=error -LE "long|performance" -j"$(nproc)"

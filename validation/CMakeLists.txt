@@ -1,6 +1,8 @@
-# Cross-validation suites (label `validation`) and benchmarks (validation/performance).
-foreach(dir performance)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+# Cross-validation suites (label `validation`; long ones also `long`) and
+# benchmarks (validation/performance, label `performance`).
+file(GLOB _rub_validation_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${_rub_validation_dirs})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()
