@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include "rub/model/error.hpp"
@@ -35,18 +36,34 @@ class Params {
   virtual std::unique_ptr<Params> table(std::string_view key) const = 0;
   virtual std::vector<std::unique_ptr<Params>> tables(std::string_view key) const = 0;
 
-  // Optional values.
+  // Optional values. When the key is absent the fallback is reported through
+  // used_default(), so that the case loader can write it into the resolved case.
   double number_or(std::string_view key, double fallback) const {
-    return has(key) ? number(key) : fallback;
+    if (has(key)) return number(key);
+    used_default(key, fallback);
+    return fallback;
   }
   long integer_or(std::string_view key, long fallback) const {
-    return has(key) ? integer(key) : fallback;
+    if (has(key)) return integer(key);
+    used_default(key, fallback);
+    return fallback;
   }
   bool boolean_or(std::string_view key, bool fallback) const {
-    return has(key) ? boolean(key) : fallback;
+    if (has(key)) return boolean(key);
+    used_default(key, fallback);
+    return fallback;
   }
   std::string string_or(std::string_view key, std::string fallback) const {
-    return has(key) ? string(key) : fallback;
+    if (has(key)) return string(key);
+    used_default(key, fallback);
+    return fallback;
+  }
+
+  // A default taken for an absent key (called by the *_or getters). The case
+  // loader records it; other implementations may ignore it.
+  using Value = std::variant<double, long, bool, std::string>;
+  virtual void used_default(std::string_view key, const Value& value) const {
+    (void)key, (void)value;
   }
 
   // An InputError for `key`: "case.toml:12:1: [element 3] clearance = -0.0001: must be >= 0"
