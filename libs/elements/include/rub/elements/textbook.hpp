@@ -9,8 +9,12 @@
 // and f_b = -f_a (action = reaction). The harmonic force
 //   f = amplitude * cos(order * theta(t) + phase)
 // is a load on one DOF (traits().state_independent).
+// Probes: gap_spring reports "force" (N, on dof_a) and "contact" (0/1);
+// cubic_spring reports "force".
 
 #include <array>
+#include <memory>
+#include <string>
 
 #include "rub/elements/element.hpp"
 
@@ -21,7 +25,8 @@ inline constexpr Index kGround = -1;
 struct CubicSpringParams {
   Index dof_a = 0;
   Index dof_b = kGround;
-  double k3 = 0.0;  // N/m^3
+  double k3 = 0.0;  // N/m^3 (any sign: negative softens)
+  std::string where{};  // "[element 3]" for messages and describe(); may be empty
 };
 
 struct GapSpringParams {
@@ -29,12 +34,14 @@ struct GapSpringParams {
   Index dof_b = kGround;
   double gap = 0.0;        // m; contact when u > gap
   double stiffness = 0.0;  // N/m, > 0
+  std::string where{};
 };
 
 struct DashpotParams {
   Index dof_a = 0;
   Index dof_b = kGround;
   double c = 0.0;  // N s/m, >= 0
+  std::string where{};
 };
 
 struct HarmonicForceParams {
@@ -42,6 +49,7 @@ struct HarmonicForceParams {
   double amplitude = 0.0;  // N
   double order = 1.0;      // multiple of the rotor angle
   double phase = 0.0;      // rad
+  std::string where{};
 };
 
 class CubicSpring;    // defined in the implementation files; built through these:
