@@ -1,1 +1,5 @@
-rub_add_test(test_dof_map SOURCES test_dof_map.cpp LIBS rub::model)
+set(_data "${CMAKE_CURRENT_SOURCE_DIR}/data")
+foreach(t test_dof_map test_modal test_matrix_market test_dof_csv)
+  rub_add_test(${t} SOURCES ${t}.cpp LIBS rub::model)
+  target_compile_definitions(${t} PRIVATE RUB_MODEL_TEST_DATA="${_data}")
+endforeach()

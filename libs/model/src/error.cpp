@@ -6,9 +6,11 @@
 namespace rub {
 
 InputError input_error(const std::string& file, long line, const std::string& what) {
-  std::string message = file;
-  if (line > 0) message += ":" + std::to_string(line);
-  message += ": " + what;
+  std::string message;
+  message.reserve(file.size() + what.size() + 24);
+  message.append(file);
+  if (line > 0) message.append(":").append(std::to_string(line));
+  message.append(": ").append(what);
   return InputError(message);
 }
 
