@@ -1,14 +1,4 @@
-// rubhb: placeholder front end until the case loader lands.
-#include <cstring>
-#include <iostream>
+// rubhb: thin front end; the command line lives in libs/cases (rub/cases/cli.hpp).
+#include "rub/cases/cli.hpp"
 
-#include "rub/cases/version.hpp"
-
-int main(int argc, char** argv) {
-  if (argc > 1 && std::strcmp(argv[1], "--version") == 0) {
-    std::cout << "rubhb " << rub::version_string() << "\n";
-    return 0;
-  }
-  std::cerr << "rubhb: not available yet\n";
-  return 1;
-}
+int main(int argc, char** argv) { return rub::run_cli(rub::App::rubhb, argc, argv); }

@@ -1,0 +1,181 @@
+#include "rub/cases/cli.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <boost/program_options.hpp>
+#include <csignal>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "rub/cases/case.hpp"
+#include "rub/cases/transient_job.hpp"
+#include "rub/cases/version.hpp"
+#include "rub/model/error.hpp"
+
+namespace po = boost::program_options;
+
+namespace rub {
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_stop_signal(int) { g_stop.store(true); }
+
+const char* name_of(App app) { return app == App::rubtm ? "rubtm" : "rubhb"; }
+
+void print_help(App app, const po::options_description& options) {
+  const char* name = name_of(app);
+  std::cout << "Usage: " << name << " CASE.toml [options]\n\n";
+  if (app == App::rubtm)
+    std::cout << "Transient run of a rub case: adaptive implicit time marching of the reduced\n"
+                 "model with its non-linear elements. Writes history.csv, summary.json,\n"
+                 "case.toml (and fft.csv when [output] fft_channels is set) to the output\n"
+                 "folder.\n\n";
+  else
+    std::cout << "Steady-state run of a rub case: multi-harmonic balance with continuation\n"
+                 "over speed. Writes frf.csv, summary.json, case.toml to the output folder.\n\n";
+  std::cout << options << "\n";
+  std::cout << "--set takes a dotted key path and a TOML value (a bare word is a string):\n"
+               "  timedomain.dt_max=1e-5   element.2.clearance=2e-4 (or element[2].clearance;\n"
+               "  elements count from 1)   speed.schedule=ramp   output.channels='[\"disk.x\"]'\n\n";
+  std::cout << "Exit status: 0 done, 1 analysis failed, 2 bad input";
+  if (app == App::rubtm) std::cout << ", 130 interrupted";
+  std::cout << ".\n\nExample:\n  " << name
+            << " data/examples/jeffcott_snub.toml --check\n  " << name
+            << " data/examples/jeffcott_snub.toml -o out/run1 --set timedomain.duration=0.5\n";
+  if (app == App::rubtm)
+    std::cout << "  rubtm data/examples/jeffcott_snub.toml --restart out/run1   "
+                 "(continue an interrupted run)\n";
+}
+
+// The resolved case without its comment lines, to compare two resolutions.
+std::string strip_comments(const std::string& text) {
+  std::istringstream in(text);
+  std::string line, out;
+  while (std::getline(in, line))
+    if (line.rfind("#", 0) != 0) out += line + "\n";
+  return out;
+}
+
+int run(App app, const po::variables_map& vm, const std::vector<std::string>& sets) {
+  const char* name = name_of(app);
+  LoadOptions load;
+  load.overrides = sets;
+  load.purpose = app == App::rubtm ? CasePurpose::transient : CasePurpose::harmonic;
+  std::filesystem::path restart;
+  if (vm.count("restart")) {
+    restart = vm["restart"].as<std::string>();
+    if (vm.count("output")) throw InputError("--restart OUTDIR and -o cannot be given together");
+    load.output_dir = restart;
+  } else if (vm.count("output")) {
+    load.output_dir = vm["output"].as<std::string>();
+  }
+  const Case c = load_case(vm["case"].as<std::string>(), load);
+
+  if (vm.count("check")) {
+    std::cout << c.resolved;
+    if (!vm.count("quiet"))
+      std::cerr << name << ": " << c.file.string() << ": the case is valid (nothing was run)\n";
+    return 0;
+  }
+  if (app == App::rubhb) {
+    std::cerr << name << ": the harmonic-balance solver is not available yet; nothing was run "
+                         "(use --check to validate the case)\n";
+    return 1;
+  }
+
+  TransientJobOptions job;
+  job.quiet = vm.count("quiet") > 0;
+  job.progress = !job.quiet && isatty(STDOUT_FILENO);
+  if (vm.count("seed")) job.seed = vm["seed"].as<std::string>();
+  if (!restart.empty()) {
+    job.restart = true;
+    std::ifstream in(restart / "case.toml");
+    if (!in) throw InputError((restart / "case.toml").string() + ": no case.toml to restart from");
+    std::ostringstream s;
+    s << in.rdbuf();
+    if (strip_comments(s.str()) != strip_comments(c.resolved))
+      throw InputError((restart / "case.toml").string() +
+                       ": the resolved case differs from the one this run was started with "
+                       "(restart with the same case file and --set options)");
+  }
+  g_stop.store(false);
+  job.stop = &g_stop;
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  struct sigaction old_int {}, old_term {};
+  sigaction(SIGINT, &sa, &old_int);
+  sigaction(SIGTERM, &sa, &old_term);
+  const TransientJobResult result = run_transient_job(c, job);
+  sigaction(SIGINT, &old_int, nullptr);
+  sigaction(SIGTERM, &old_term, nullptr);
+  if (!job.quiet || result.exit_code != 0)
+    (result.exit_code == 0 ? std::cout : std::cerr)
+        << name << ": " << result.summary.brief() << "; results in " << c.output.dir.string()
+        << "\n";
+  return result.exit_code;
+}
+
+}  // namespace
+
+int run_cli(App app, int argc, const char* const* argv) {
+  const char* name = name_of(app);
+  po::options_description options("Options");
+  // clang-format off
+  options.add_options()
+    ("help,h", "show this help and exit")
+    ("version", "print the version and exit")
+    ("check", "validate the case, print the resolved case (every default filled in) and run nothing")
+    ("set", po::value<std::vector<std::string>>()->composing(),
+     "override a case key: --set key=value (repeatable, applied in order before checking)")
+    ("output,o", po::value<std::string>(), "output folder (replaces [output] dir)")
+    ("quiet,q", "no progress and no messages on success");
+  if (app == App::rubtm)
+    options.add_options()
+      ("seed", po::value<std::string>(), "start from a harmonic-balance point file (points/NNNN.toml) at t = 0")
+      ("restart", po::value<std::string>(), "continue the interrupted run in OUTDIR from its checkpoint");
+  // clang-format on
+  po::options_description hidden;
+  hidden.add_options()("case", po::value<std::string>());
+  po::options_description all;
+  all.add(options).add(hidden);
+  po::positional_options_description positional;
+  positional.add("case", 1);
+
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(argc, argv).options(all).positional(positional).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    std::cerr << name << ": " << e.what() << " (see " << name << " --help)\n";
+    return 2;
+  }
+  if (vm.count("help")) {
+    print_help(app, options);
+    return 0;
+  }
+  if (vm.count("version")) {
+    std::cout << name << " " << version_string() << "\n";
+    return 0;
+  }
+  if (!vm.count("case")) {
+    std::cerr << name << ": no case file given (see " << name << " --help)\n";
+    return 2;
+  }
+  std::vector<std::string> sets;
+  if (vm.count("set")) sets = vm["set"].as<std::vector<std::string>>();
+  try {
+    return run(app, vm, sets);
+  } catch (const InputError& e) {
+    std::cerr << name << ": error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << name << ": failed: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace rub
