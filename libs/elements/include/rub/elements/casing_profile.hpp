@@ -1,0 +1,61 @@
+#pragma once
+// Prescribed casing clearance profiles for annular_snub (DESIGN.md element 5):
+// the radial clearance seen by a blade at angle phi (stationary frame) at time t,
+//   c(phi, t) = c0 - sum_i reduction_i(phi, t),
+// so a positive reduction brings the casing closer (more incursion).
+// Profile kinds (angles in rad, heights in m; dphi = phi - angle(t) wrapped):
+//   high_spot  angle, width, height: height cos^2(pi dphi / width) for |dphi| < width/2
+//   ramp       angle, width, height, fall (default 0): rises linearly from 0 at
+//              `angle` to height at angle + width (in the direction of rotation),
+//              then falls back to 0 over `fall` (0: a step)
+//   segment    angle, width, height: height on |dphi| <= width/2, 0 elsewhere
+//              (an annular segment; with `rate` it advances radially in time)
+//   ovality    lobes (n >= 1), amplitude, angle: amplitude cos(n dphi)
+//   offset     dx, dy (m, displacement of the casing centre), vx, vy (m/s, default 0):
+//              reduction = -(dx + vx t) cos phi - (dy + vy t) sin phi
+// Motion in time (every kind but offset):
+//   angular_speed (rad/s, default 0): angle(t) = angle + angular_speed t
+//   rate (m/s) and start (s, default 0): the height (amplitude) grows as
+//     rate (t - start), from 0 at `start`, capped at `height` when height is given.
+
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace rub {
+
+enum class ProfileKind { high_spot, ramp, segment, ovality, offset };
+
+struct CasingProfileParams {
+  ProfileKind kind = ProfileKind::high_spot;
+  double angle = 0.0;          // rad
+  double width = 0.0;          // rad, (0, 2 pi]
+  double height = std::numeric_limits<double>::quiet_NaN();  // m; NaN: unlimited (rate only)
+  double fall = 0.0;           // rad, ramp only
+  int lobes = 2;               // ovality only
+  double dx = 0.0, dy = 0.0, vx = 0.0, vy = 0.0;  // offset only
+  double angular_speed = 0.0;  // rad/s
+  double rate = 0.0;           // m/s; 0: the height is constant
+  bool has_rate = false;
+  double start = 0.0;          // s
+  std::string where{};         // "[element 3] profiles[2]" for messages
+};
+
+class CasingProfile {
+ public:
+  CasingProfile() = default;
+  // Throws InputError naming the key on invalid values.
+  explicit CasingProfile(std::vector<CasingProfileParams> profiles);
+  // Sum of the reductions at angle phi (rad, any value) and time t.
+  double reduction(double phi, double t) const;
+  bool empty() const { return profiles_.empty(); }
+
+ private:
+  static double one(const CasingProfileParams& p, double phi, double t);
+  std::vector<CasingProfileParams> profiles_;
+};
+
+// "high_spot" | "ramp" | "segment" | "ovality" | "offset"; false when unknown.
+bool parse_profile_kind(const std::string& name, ProfileKind* kind);
+
+}  // namespace rub

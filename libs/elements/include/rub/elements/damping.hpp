@@ -1,0 +1,65 @@
+#pragma once
+// Linear damping as forces (DESIGN.md element 1; the paper's eq (1) keeps
+// damping out of the model and in the interaction forces f):
+//   Rayleigh  C = alpha M + beta K0            (K0: the model's stiffness at omega0)
+//   modal     C = M Phi diag(2 zeta_i w_i) Phi^T M, Phi mass-normalised (Phi^T M Phi = I),
+//             w_i the natural frequencies of (K0, M); one ratio for every mode, or a
+//             list for the lowest modes in order (modes beyond the list are undamped).
+// Both are a LinearDamping element: f = -C v on the rows C touches, declared
+// linear so solvers take C through linear_matrices() and fold it into their
+// matrices; evaluate() computes -C v for tests and for generic callers.
+// Modal damping is dense: models up to kModalDenseLimit DOFs.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rub/elements/element.hpp"
+#include "rub/model/linear_model.hpp"
+
+namespace rub {
+
+inline constexpr Index kModalDenseLimit = 3000;
+
+struct RayleighParams {
+  double alpha = 0.0;  // 1/s, >= 0
+  double beta = 0.0;   // s, >= 0
+  std::string where{};
+};
+
+struct ModalDampingParams {
+  std::vector<double> ratios{};  // one entry: every mode; several: the lowest modes in order
+  std::string where{};
+};
+
+// A constant damping matrix C (global, symmetric) as an element: f = -C v.
+class LinearDamping final : public Element {
+ public:
+  // `c` is a global n x n matrix; the element's dofs() are the rows with entries.
+  LinearDamping(const SparseMatrix& c, std::string description);
+
+  std::span<const Index> dofs() const override { return dofs_; }
+  Traits traits() const override;
+  Status evaluate(const Step& step, ConstVec q, ConstVec v, const History* committed, Vec force,
+                  Mat* dfdq, Mat* dfdv, History* trial) const override;
+  bool linear_matrices(double omega, std::vector<Triplet>* damping,
+                       std::vector<Triplet>* stiffness) const override;
+  std::string describe() const override { return description_; }
+
+  // The global damping matrix.
+  const SparseMatrix& matrix() const { return global_; }
+
+ private:
+  SparseMatrix global_;  // n x n
+  SparseMatrix local_;   // dofs() x dofs()
+  std::vector<Index> dofs_;
+  std::string description_;
+};
+
+// Throw InputError naming the key on negative or non-finite coefficients.
+std::unique_ptr<LinearDamping> make_rayleigh_damping(const RayleighParams& p,
+                                                     const LinearModel& model);
+std::unique_ptr<LinearDamping> make_modal_damping(const ModalDampingParams& p,
+                                                  const LinearModel& model);
+
+}  // namespace rub

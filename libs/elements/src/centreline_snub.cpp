@@ -1,0 +1,129 @@
+#include "rub/elements/centreline_snub.hpp"
+
+#include <cmath>
+
+#include "element_support.hpp"
+
+namespace rub {
+
+CentrelineSnub::CentrelineSnub(const CentrelineSnubParams& p)
+    : dofs_{p.rotor_x, p.rotor_y, p.stator_x, p.stator_y},
+      n_(p.stator_x < 0 ? 2 : 4),
+      c_(p.clearance),
+      k_(p.stiffness),
+      mu_(p.friction),
+      rho_(p.radius.value_or(0.0)),
+      v_reg_(p.slip_velocity),
+      regularised_(p.radius.has_value()),
+      description_(detail::describe_element(p.where, "centreline_snub")) {
+  const std::string type = "centreline_snub";
+  detail::require_non_negative(p.where, type, "clearance", p.clearance);
+  detail::require_positive(p.where, type, "stiffness", p.stiffness);
+  detail::require_non_negative(p.where, type, "friction", p.friction);
+  if (p.radius) detail::require_positive(p.where, type, "radius", *p.radius);
+  detail::require_positive(p.where, type, "slip_velocity", p.slip_velocity);
+  RUB_DEMAND((p.stator_x < 0) == (p.stator_y < 0), "stator needs both x and y or neither");
+  RUB_DEMAND(p.rotor_x >= 0 && p.rotor_y >= 0);
+}
+
+Traits CentrelineSnub::traits() const {
+  Traits t;
+  t.smooth = false;
+  t.uses_velocity = regularised_ && mu_ > 0.0;
+  return t;
+}
+
+CentrelineSnub::Local CentrelineSnub::rotor_force(double omega, const Eigen::Vector2d& d,
+                                                  const Eigen::Vector2d& w, Eigen::Vector2d* f,
+                                                  Eigen::Matrix2d* dfdd,
+                                                  Eigen::Matrix2d* dfdw) const {
+  Local out;
+  const double r = d.norm();
+  out.incursion = r - c_;
+  f->setZero();
+  if (dfdd) dfdd->setZero();
+  if (dfdw) dfdw->setZero();
+  if (!(out.incursion > 0.0)) return out;
+  const Eigen::Vector2d n = d / r;
+  const Eigen::Vector2d t(-n.y(), n.x());
+  const double ri = out.incursion;
+  double s = 0.0, ds = 0.0;  // friction sense and d s / d v_slip
+  if (regularised_) {
+    const double slip = omega * rho_ + w.dot(t);
+    s = std::tanh(slip / v_reg_);
+    ds = (1.0 - s * s) / v_reg_;
+  } else {
+    s = omega > 0.0 ? 1.0 : (omega < 0.0 ? -1.0 : 0.0);
+  }
+  out.normal = k_ * ri;
+  out.tangential = mu_ * out.normal * s;
+  *f = -out.normal * n - out.tangential * t;
+  if (dfdd || dfdw) {
+    Eigen::Matrix2d j;  // rotation by +90 degrees: t = J n
+    j << 0.0, -1.0, 1.0, 0.0;
+    const Eigen::Matrix2d p = (Eigen::Matrix2d::Identity() - n * n.transpose()) / r;  // dn/dd
+    if (dfdd) {
+      // F = -k R_i (n + mu s t): product rule on R_i, n, t and (regularised) s.
+      *dfdd = -k_ * ((n + mu_ * s * t) * n.transpose() +
+                     ri * (Eigen::Matrix2d::Identity() + mu_ * s * j) * p);
+      if (regularised_) {
+        const Eigen::RowVector2d dslip_dd = w.transpose() * j * p;
+        *dfdd -= k_ * ri * mu_ * ds * t * dslip_dd;
+      }
+    }
+    if (dfdw && regularised_) *dfdw = -k_ * ri * mu_ * ds * t * t.transpose();
+  }
+  return out;
+}
+
+Status CentrelineSnub::evaluate(const Step& step, ConstVec q, ConstVec v, const History*,
+                                Vec force, Mat* dfdq, Mat* dfdv, History*) const {
+  Eigen::Vector2d d(q[0], q[1]), w(v[0], v[1]);
+  if (n_ == 4) {
+    d -= Eigen::Vector2d(q[2], q[3]);
+    w -= Eigen::Vector2d(v[2], v[3]);
+  }
+  Eigen::Vector2d f;
+  Eigen::Matrix2d jd, jw;
+  rotor_force(step.to.omega, d, w, &f, dfdq ? &jd : nullptr, dfdv ? &jw : nullptr);
+  force.head<2>() = f;
+  if (n_ == 4) force.tail<2>() = -f;
+  // Rotor rows get +J, stator rows -J; columns: d depends on rotor +, stator -.
+  auto fill = [this](Mat* out, const Eigen::Matrix2d& jac) {
+    if (!out) return;
+    out->topLeftCorner<2, 2>() = jac;
+    if (n_ == 4) {
+      out->block<2, 2>(0, 2) = -jac;
+      out->block<2, 2>(2, 0) = -jac;
+      out->block<2, 2>(2, 2) = jac;
+    }
+  };
+  fill(dfdq, jd);
+  fill(dfdv, jw);
+  return detail::finite_or_retry(force);
+}
+
+std::vector<std::string> CentrelineSnub::probe_names() const {
+  return {"normal_force", "friction_force", "incursion", "contact"};
+}
+
+void CentrelineSnub::probe(const Step& step, ConstVec q, ConstVec v, const History*,
+                           Vec values) const {
+  Eigen::Vector2d d(q[0], q[1]), w(v[0], v[1]);
+  if (n_ == 4) {
+    d -= Eigen::Vector2d(q[2], q[3]);
+    w -= Eigen::Vector2d(v[2], v[3]);
+  }
+  Eigen::Vector2d f;
+  const Local l = rotor_force(step.to.omega, d, w, &f, nullptr, nullptr);
+  values[0] = l.normal;
+  values[1] = l.tangential;
+  values[2] = l.incursion;
+  values[3] = l.incursion > 0.0 ? 1.0 : 0.0;
+}
+
+std::unique_ptr<Element> make_centreline_snub(const CentrelineSnubParams& p) {
+  return std::make_unique<CentrelineSnub>(p);
+}
+
+}  // namespace rub

@@ -1,0 +1,120 @@
+// Rayleigh and modal damping as linear elements (see damping.hpp).
+
+#include "rub/elements/damping.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include "element_support.hpp"
+
+namespace rub {
+
+LinearDamping::LinearDamping(const SparseMatrix& c, std::string description)
+    : global_(c), description_(std::move(description)) {
+  RUB_DEMAND(c.rows() == c.cols(), "damping matrix must be square");
+  global_.prune(0.0);
+  global_.makeCompressed();
+  const Index n = global_.rows();
+  std::vector<Index> local_of(static_cast<size_t>(n), -1);
+  for (Index k = 0; k < global_.outerSize(); ++k)
+    for (SparseMatrix::InnerIterator it(global_, k); it; ++it) {
+      local_of[static_cast<size_t>(it.row())] = 0;
+      local_of[static_cast<size_t>(it.col())] = 0;
+    }
+  for (Index i = 0; i < n; ++i)
+    if (local_of[static_cast<size_t>(i)] == 0) {
+      local_of[static_cast<size_t>(i)] = static_cast<Index>(dofs_.size());
+      dofs_.push_back(i);
+    }
+  std::vector<Triplet> t;
+  for (Index k = 0; k < global_.outerSize(); ++k)
+    for (SparseMatrix::InnerIterator it(global_, k); it; ++it)
+      t.emplace_back(local_of[static_cast<size_t>(it.row())],
+                     local_of[static_cast<size_t>(it.col())], it.value());
+  const Index m = static_cast<Index>(dofs_.size());
+  local_.resize(m, m);
+  local_.setFromTriplets(t.begin(), t.end());
+  local_.makeCompressed();
+}
+
+Traits LinearDamping::traits() const {
+  Traits t;
+  t.linear = true;
+  t.uses_velocity = true;
+  return t;
+}
+
+Status LinearDamping::evaluate(const Step&, ConstVec, ConstVec v, const History*, Vec force,
+                               Mat* dfdq, Mat* dfdv, History*) const {
+  force.setZero();
+  for (Index k = 0; k < local_.outerSize(); ++k)
+    for (SparseMatrix::InnerIterator it(local_, k); it; ++it)
+      force[it.row()] -= it.value() * v[it.col()];
+  if (dfdq) dfdq->setZero();
+  if (dfdv) {
+    dfdv->setZero();
+    for (Index k = 0; k < local_.outerSize(); ++k)
+      for (SparseMatrix::InnerIterator it(local_, k); it; ++it)
+        (*dfdv)(it.row(), it.col()) = -it.value();
+  }
+  return detail::finite_or_retry(force);
+}
+
+bool LinearDamping::linear_matrices(double, std::vector<Triplet>* damping,
+                                    std::vector<Triplet>*) const {
+  if (damping)
+    for (Index k = 0; k < global_.outerSize(); ++k)
+      for (SparseMatrix::InnerIterator it(global_, k); it; ++it)
+        damping->emplace_back(it.row(), it.col(), it.value());
+  return true;
+}
+
+std::unique_ptr<LinearDamping> make_rayleigh_damping(const RayleighParams& p,
+                                                     const LinearModel& model) {
+  const std::string where = p.where.empty() ? "[damping]" : p.where;
+  detail::require_non_negative(where, "rayleigh", "rayleigh.alpha", p.alpha);
+  detail::require_non_negative(where, "rayleigh", "rayleigh.beta", p.beta);
+  SparseMatrix c = p.alpha * model.mass() + p.beta * model.stiffness();
+  return std::make_unique<LinearDamping>(
+      c, "Rayleigh damping (alpha = " + detail::format_number(p.alpha) +
+             ", beta = " + detail::format_number(p.beta) + ")");
+}
+
+std::unique_ptr<LinearDamping> make_modal_damping(const ModalDampingParams& p,
+                                                  const LinearModel& model) {
+  const std::string where = p.where.empty() ? "[damping]" : p.where;
+  if (p.ratios.empty()) throw InputError(where + " modal: give a ratio or a list of ratios");
+  for (double z : p.ratios) detail::require_non_negative(where, "modal", "modal", z);
+  const Index n = model.size();
+  if (n > kModalDenseLimit)
+    throw InputError(where + " modal: the model has " + std::to_string(n) +
+                     " DOFs; modal damping is dense and limited to " +
+                     std::to_string(kModalDenseLimit) + " (use rayleigh)");
+  const Eigen::MatrixXd m = Eigen::MatrixXd(model.mass());
+  const Eigen::MatrixXd k = Eigen::MatrixXd(model.stiffness());
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(k, m);
+  if (eig.info() != Eigen::Success)
+    throw InputError(where + " modal: the eigenproblem of the model failed");
+  // Eigen normalises the eigenvectors so that Phi^T M Phi = I; ascending eigenvalues.
+  const Eigen::MatrixXd& phi = eig.eigenvectors();
+  Eigen::VectorXd d(n);
+  for (Index i = 0; i < n; ++i) {
+    const double w = std::sqrt(std::max(0.0, eig.eigenvalues()[i]));
+    const double zeta = p.ratios.size() == 1
+                            ? p.ratios[0]
+                            : (static_cast<size_t>(i) < p.ratios.size() ? p.ratios[static_cast<size_t>(i)] : 0.0);
+    d[i] = 2.0 * zeta * w;
+  }
+  const Eigen::MatrixXd mphi = m * phi;
+  Eigen::MatrixXd c = mphi * d.asDiagonal() * mphi.transpose();
+  c = 0.5 * (c + c.transpose()).eval();
+  const double largest = c.cwiseAbs().maxCoeff();
+  SparseMatrix cs = c.sparseView(1.0, 1e-14 * largest);
+  std::string what = "modal damping (";
+  what += p.ratios.size() == 1 ? "ratio " + detail::format_number(p.ratios[0])
+                               : std::to_string(p.ratios.size()) + " ratios";
+  return std::make_unique<LinearDamping>(cs, what + ")");
+}
+
+}  // namespace rub

@@ -1,0 +1,108 @@
+#include "rub/elements/loads.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "element_support.hpp"
+#include "table_file.hpp"
+
+namespace rub {
+namespace {
+
+class Unbalance final : public Element {
+ public:
+  explicit Unbalance(const UnbalanceParams& p)
+      : dofs_{p.dof_x, p.dof_y}, me_(p.me), phase_(p.phase),
+        description_(detail::describe_element(p.where, "unbalance")) {
+    detail::require_non_negative(p.where, "unbalance", "me", p.me);
+    detail::require_finite(p.where, "unbalance", "phase", p.phase);
+    RUB_DEMAND(p.dof_x >= 0 && p.dof_y >= 0 && p.dof_x != p.dof_y);
+  }
+  std::span<const Index> dofs() const override { return dofs_; }
+  Traits traits() const override {
+    Traits t;
+    t.state_independent = true;
+    return t;
+  }
+  std::string describe() const override { return description_; }
+  Status evaluate(const Step& step, ConstVec, ConstVec, const History*, Vec force, Mat* dfdq,
+                  Mat* dfdv, History*) const override {
+    const double a = step.to.theta + phase_;
+    const double w2 = step.to.omega * step.to.omega, wd = step.to.omega_dot;
+    const double c = std::cos(a), s = std::sin(a);
+    force[0] = me_ * (w2 * c + wd * s);
+    force[1] = me_ * (w2 * s - wd * c);
+    detail::zero_jacobians(dfdq, dfdv);
+    return detail::finite_or_retry(force);
+  }
+
+ private:
+  std::array<Index, 2> dofs_;
+  double me_, phase_;
+  std::string description_;
+};
+
+class TableForce final : public Element {
+ public:
+  explicit TableForce(const TableForceParams& p)
+      : dof_(p.dof), t_(p.t), f_(p.force), description_(detail::describe_element(p.where, "table_force")) {
+    if (p.dof < 0) detail::bad_param(p.where, "table_force", "dof", double(p.dof), "must be a model row");
+    detail::require_finite(p.where, "table_force", "scale", p.scale);
+    if (t_.empty() || t_.size() != f_.size())
+      throw InputError((p.where.empty() ? std::string("table_force") : p.where) +
+                       " file: the table needs (t, force) rows");
+    for (size_t i = 0; i < t_.size(); ++i) {
+      if (i > 0 && !(t_[i] > t_[i - 1]))
+        throw InputError((p.where.empty() ? std::string("table_force") : p.where) +
+                         " file: times must increase strictly (row " + std::to_string(i + 1) + ")");
+      f_[i] *= p.scale;
+    }
+  }
+  std::span<const Index> dofs() const override { return {&dof_, 1}; }
+  Traits traits() const override {
+    Traits t;
+    t.state_independent = true;
+    return t;
+  }
+  std::string describe() const override { return description_; }
+  Status evaluate(const Step& step, ConstVec, ConstVec, const History*, Vec force, Mat* dfdq,
+                  Mat* dfdv, History*) const override {
+    const double t = step.to.t;
+    if (t <= t_.front()) {
+      force[0] = f_.front();
+    } else if (t >= t_.back()) {
+      force[0] = f_.back();
+    } else {
+      const size_t hi = static_cast<size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin());
+      const size_t lo = hi - 1;
+      const double s = (t - t_[lo]) / (t_[hi] - t_[lo]);
+      force[0] = (1.0 - s) * f_[lo] + s * f_[hi];
+    }
+    detail::zero_jacobians(dfdq, dfdv);
+    return detail::finite_or_retry(force);
+  }
+
+ private:
+  Index dof_;
+  std::vector<double> t_, f_;
+  std::string description_;
+};
+
+}  // namespace
+
+std::unique_ptr<Element> make_unbalance(const UnbalanceParams& p) {
+  return std::make_unique<Unbalance>(p);
+}
+std::unique_ptr<Element> make_table_force(const TableForceParams& p) {
+  return std::make_unique<TableForce>(p);
+}
+
+TableForceParams read_force_table(const std::filesystem::path& file) {
+  auto table = detail::read_two_column_table(file, 1);
+  TableForceParams p;
+  p.t = std::move(table.x);
+  p.force = std::move(table.y);
+  return p;
+}
+
+}  // namespace rub
