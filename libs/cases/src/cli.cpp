@@ -91,6 +91,7 @@ int run(App app, const po::variables_map& vm, const std::vector<std::string>& se
   job.progress = !job.quiet && isatty(STDOUT_FILENO);
   if (vm.count("seed")) job.seed = vm["seed"].as<std::string>();
   if (!restart.empty()) {
+    if (vm.count("seed")) throw InputError("--seed and --restart cannot be given together");
     job.restart = true;
     std::ifstream in(restart / "case.toml");
     if (!in) throw InputError((restart / "case.toml").string() + ": no case.toml to restart from");
@@ -112,10 +113,14 @@ int run(App app, const po::variables_map& vm, const std::vector<std::string>& se
   const TransientJobResult result = run_transient_job(c, job);
   sigaction(SIGINT, &old_int, nullptr);
   sigaction(SIGTERM, &old_term, nullptr);
-  if (!job.quiet || result.exit_code != 0)
-    (result.exit_code == 0 ? std::cout : std::cerr)
-        << name << ": " << result.summary.brief() << "; results in " << c.output.dir.string()
-        << "\n";
+  if (!job.quiet || result.exit_code != 0) {
+    std::ostream& out = result.exit_code == 0 ? std::cout : std::cerr;
+    out << name << ": " << result.summary.status;
+    if (!result.summary.message.empty()) out << ": " << result.summary.message;
+    if (result.exit_code != 1 || std::filesystem::exists(c.output.dir / "summary.json"))
+      out << "; results in " << c.output.dir.string();
+    out << "\n";
+  }
   return result.exit_code;
 }
 
