@@ -1,4 +1,5 @@
 rub_add_library(harmonic
-  SOURCES src/version.cpp
+  SOURCES src/aft.cpp src/condensation.cpp src/system.cpp src/corrector.cpp
+          src/continuation.cpp src/stability.cpp src/solution.cpp src/options.cpp
   PUBLIC_DEPS rub::timedomain
   PRIVATE_DEPS PkgConfig::FFTW3 Ceres::ceres)

@@ -1,5 +1,5 @@
 #pragma once
-// Harmonic balance (rubhb): placeholder until the solver lands.
+// Versions of the numerical back ends of libs/harmonic (for --version).
 namespace rub {
-const char* harmonic_backend();  // "FFTW <version> + Ceres <version>"
+const char* harmonic_backend();  // "fftw-<version> + Ceres <version>"
 }

@@ -1,0 +1,87 @@
+#pragma once
+// LinearPart: the exact linear part of harmonic balance at one rotor speed,
+// condensed onto the non-linear DOFs (DESIGN.md, "Condensation").
+//
+// For M q'' + C(W) q' + K(W) q = f_nl + p(t) and harmonic k of w = W / nu, the
+// complex amplitude Q_k (q = Re(Q_k e^{i k w t}), Q_k = a_k - i b_k) obeys
+//   D_k Q_k = F_k + P_k,   D_k = K - (k w)^2 M + i k w C   (dynamic stiffness).
+// With B the selection of the m non-linear DOFs N, X_k = D_k^{-1} B (n x m),
+// z_k = D_k^{-1} P_k and the receptance R_k = B^T X_k, the non-linear DOFs obey
+//   S_k (Q_k^N - qlin_k) = F_k^N,   S_k = R_k^{-1},  qlin_k = B^T z_k,
+// and the full response is Q_k = X_k F_k^N + z_k. C and K hold the model's
+// K(W) plus the linear elements' matrices; P_k is the AFT of the loads.
+// The derivatives with respect to W (for continuation) are exact given dK/dW,
+// dC/dW and dP/dW, which are taken by central differences of the assembled
+// matrices and load samples (no factorisation):
+//   dR_k = -Y_k^T D'_k X_k (Y_k = D_k^{-T} B),  dS_k = -S_k dR_k S_k,
+//   dqlin_k = Y_k^T (P'_k - D'_k z_k).
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <complex>
+#include <string>
+#include <vector>
+
+#include "rub/elements/element.hpp"
+#include "rub/harmonic/aft.hpp"
+#include "rub/model/linear_model.hpp"
+
+namespace rub {
+
+struct HarmonicBlock {
+  Eigen::MatrixXcd s, ds;       // m x m condensed dynamic stiffness and d/dW
+  Eigen::VectorXcd qlin, dqlin;  // m: linear response to the loads at N, and d/dW
+  Eigen::MatrixXcd x;           // n x m: D^{-1} B
+  Eigen::VectorXcd z;           // n: D^{-1} P
+};
+
+class LinearPart {
+ public:
+  // model and elements must outlive the object. `linear` are the elements with
+  // traits().linear, `loads` those with traits().state_independent;
+  // `nonlinear_dofs` the sorted global rows of the non-linear elements.
+  LinearPart(const LinearModel& model, std::vector<const Element*> linear,
+             std::vector<const Element*> loads, std::vector<Index> nonlinear_dofs,
+             int harmonics, int samples, int nu);
+
+  // Computes every block at speed omega (and the W-derivatives when asked).
+  // Nothing is recomputed when omega (and the derivative request) are unchanged.
+  // Returns false with message() when a dynamic stiffness is singular or a load
+  // fails. Allocates (sparse factorisations): call it outside hot loops.
+  bool update(double omega, bool derivatives);
+
+  double omega() const { return omega_; }
+  bool has_derivatives() const { return derivatives_; }
+  const HarmonicBlock& block(int k) const { return blocks_[static_cast<size_t>(k)]; }
+  const std::string& message() const { return message_; }
+  const std::vector<Index>& nonlinear_dofs() const { return nl_; }
+
+  // The loads' complex amplitudes P_k (n) at the last speed.
+  const Eigen::VectorXcd& load(int k) const { return loads_k_[static_cast<size_t>(k)]; }
+
+  // Assembled real matrices at a speed: K(W) + linear stiffness, C(W).
+  SparseMatrix stiffness(double omega) const;
+  SparseMatrix damping(double omega) const;
+  const LinearModel& model() const { return model_; }
+
+  // Complex amplitudes P_k (k = 0..H, each of size n) of the loads at speed
+  // omega by AFT of their samples. Returns false (message()) when a load fails.
+  bool load_amplitudes(double omega, std::vector<Eigen::VectorXcd>* out);
+
+ private:
+
+  const LinearModel& model_;
+  std::vector<const Element*> linear_, loads_;
+  std::vector<Index> nl_;
+  std::vector<Index> load_rows_;  // union of the loads' dofs, sorted
+  int h_, n_, nu_;
+  Aft aft_;
+  double omega_ = -1.0;
+  bool derivatives_ = false;
+  bool valid_ = false;
+  std::vector<HarmonicBlock> blocks_;
+  std::vector<Eigen::VectorXcd> loads_k_;
+  std::string message_;
+};
+
+}  // namespace rub

@@ -1,0 +1,53 @@
+#pragma once
+// One harmonic-balance point at a constant speed, and continuation over the
+// rotor speed by pseudo-arclength (DESIGN.md, "Harmonic balance").
+//
+// Continuation works in z = (kappa x, omega): kappa = |to - from| / a with a the
+// amplitude scale (options.amplitude_scale, or the largest coefficient of the
+// linear start), so the arclength step is in rad/s and a change of the
+// coefficients by a counts like crossing the whole speed range. Each step:
+//   1. tangent t: the null vector of [dr/dx / kappa, dr/domega], oriented along
+//      the previous tangent (the first along to - from);
+//   2. predictor z_p = z + ds t; corrector on r = 0 and t . (z - z_p) = 0;
+//   3. on success the step grows or shrinks with the corrector's effort
+//      (ds *= clamp(target_iterations / iterations, 1/2, 2)); on failure, or a
+//      tangent turning by more than max_tangent_angle, it is halved; below
+//      min_step the branch is lost ("continuation lost");
+//   4. a sign change of the omega-component of the tangent is a turning point.
+// The start is the linear solution at from_omega, corrected at fixed speed.
+// Every accepted point is handed to the callback at once (so a writer can flush
+// as it goes); the points found before a failure stay delivered.
+
+#include <Eigen/Core>
+#include <functional>
+#include <vector>
+
+#include "rub/elements/element.hpp"
+#include "rub/harmonic/corrector.hpp"
+#include "rub/harmonic/options.hpp"
+#include "rub/harmonic/solution.hpp"
+#include "rub/harmonic/system.hpp"
+
+namespace rub {
+
+using PointCallback = std::function<void(const Solution&)>;
+
+// A Solution from converged unknowns x at omega: every DOF's coefficients and
+// the stability by options.stability ("both": Hill decides `stable`, shooting's
+// multipliers are kept when Hill cannot run).
+Solution make_solution(HarmonicSystem& system, const Eigen::VectorXd& x, double omega,
+                       const CorrectorResult& corrector, const HarmonicOptions& options);
+
+// One point at speed omega, from `start` (unknowns) or, if null, the linear solution.
+HarmonicSummary solve_point(HarmonicSystem& system, double omega, const HarmonicOptions& options,
+                            const PointCallback& on_point, const Eigen::VectorXd* start = nullptr);
+
+// Continuation from options.from_omega to options.to_omega.
+HarmonicSummary continuation(HarmonicSystem& system, const HarmonicOptions& options,
+                             const PointCallback& on_point);
+
+// Builds the system and runs one point (from_omega == to_omega) or a continuation.
+HarmonicSummary run_harmonic(const LinearModel& model, std::vector<const Element*> elements,
+                             const HarmonicOptions& options, const PointCallback& on_point);
+
+}  // namespace rub

@@ -1,0 +1,45 @@
+#pragma once
+// The harmonic-balance corrector: Ceres Solver (Levenberg-Marquardt trust
+// region) on the condensed HB residual with its analytic Jacobian, one
+// CostFunction with one parameter block. Ceres is included by corrector.cpp
+// only.
+//
+// A least-squares minimum that is not a root is a failure, never a point: the
+// final residual is re-evaluated and accepted only when
+//   |r| <= tolerance * residual_scale   or   |r| <= absolute_tolerance
+// (and, on the arclength, |t . (z - z_pred)| <= tolerance * step).
+
+#include <Eigen/Core>
+#include <string>
+
+#include "rub/harmonic/system.hpp"
+
+namespace rub {
+
+struct CorrectorResult {
+  bool converged = false;
+  int iterations = 0;          // Ceres steps taken (successful + unsuccessful)
+  double residual_norm = 0.0;  // |r| at the returned x (HB rows only), N
+  double residual_scale = 0.0;
+  std::string message;         // why it stopped
+};
+
+// Fixed speed: solves r(x, omega) = 0 for x, starting from and overwriting x.
+CorrectorResult correct_point(HarmonicSystem& system, double omega, Eigen::VectorXd* x,
+                              const HarmonicOptions& options);
+
+// Pseudo-arclength: unknowns (x, omega), with the extra equation
+//   tangent . (z - z_pred) = 0,  z = (kappa x, omega),
+// i.e. the corrected point lies on the hyperplane through the predicted point
+// z_pred orthogonal to the (unit) tangent. x and omega start at the predictor
+// and are overwritten. `step` is the arclength step (for the tolerance and the
+// weight of the extra row).
+CorrectorResult correct_arclength(HarmonicSystem& system, Eigen::VectorXd* x, double* omega,
+                                  const Eigen::VectorXd& tangent, const Eigen::VectorXd& z_pred,
+                                  double kappa, double step, double force_scale,
+                                  const HarmonicOptions& options);
+
+// Names of the linear solvers this Ceres build offers for `linear_solver`.
+bool sparse_linear_solver_available();
+
+}  // namespace rub

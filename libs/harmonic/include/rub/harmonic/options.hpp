@@ -1,0 +1,77 @@
+#pragma once
+// Options in, Summary out for the harmonic-balance solver (DESIGN.md,
+// "Harmonic balance"; STYLE.md 6).
+//
+// HarmonicOptions holds every setting of the [harmonic] table with in-class
+// defaults; validate() throws an InputError naming the [harmonic] key. A
+// single point is solved when from_omega == to_omega, a continuation over the
+// rotor speed otherwise. HarmonicSummary is what a run returns (and what
+// summary.json writes out).
+
+#include <string>
+#include <vector>
+
+namespace rub {
+
+struct HarmonicOptions {
+  // Discretisation.
+  int harmonics = 7;  // H: harmonics of the base frequency w = omega / nu kept per DOF
+  int samples = 0;    // N time samples per period for AFT; 0: smallest power of two > 4H
+                      // (exact for cubic non-linearities); otherwise N > 2H
+  int nu = 1;         // omega / w: 1 for engine orders, > 1 for sub-harmonic solutions
+
+  // Corrector (Ceres trust region on the HB residual).
+  double tolerance = 1e-9;           // converged when |r| <= tolerance * (|S q_lin| + |f_nl|)
+  double absolute_tolerance = 0.0;   // ... or |r| <= absolute_tolerance (N)
+  int max_iterations = 60;           // corrector iterations per point
+  std::string linear_solver = "auto";  // auto | dense_qr | dense_normal_cholesky |
+                                       // sparse_normal_cholesky (if Ceres has one)
+
+  // Continuation over the rotor speed (rad/s). Equal values: one point.
+  double from_omega = 0.0;
+  double to_omega = 0.0;
+  double step = 0.0;        // initial arclength step (rad/s); 0: |to - from| / 100
+  double min_step = 0.0;    // 0: step / 1000
+  double max_step = 0.0;    // 0: |to - from| / 10
+  int max_points = 1000;
+  int target_iterations = 5;        // the step grows when the corrector needs fewer
+  double max_tangent_angle = 0.6;   // rad; a larger turn between two tangents halves the step
+  double amplitude_scale = 0.0;     // m, weight of the coefficients in the arclength;
+                                    // 0: the largest coefficient of the linear start
+
+  // Stability of every point.
+  std::string stability = "hill";       // hill | shooting | both | none
+  std::string hill_sorting = "imaginary";  // imaginary | symmetric (eigenvector centroid)
+  int hill_max_size = 1200;             // Hill's method is skipped above n (2H + 1) unknowns
+  int shooting_steps = 0;               // fixed steps per period for shooting; 0: 16 N
+  double stability_tolerance = 1e-6;    // stable when every |multiplier| <= 1 + this
+
+  // Throws InputError "[harmonic] key = value: constraint".
+  void validate() const;
+  // N actually used (resolves samples = 0).
+  int resolved_samples() const;
+  bool is_continuation() const { return from_omega != to_omega; }
+};
+
+struct HarmonicSummary {
+  // "ok" | "not converged" (the first or only point) | "continuation lost" |
+  // "element failure" | "singular linear part"
+  std::string status = "ok";
+  std::string message;
+  long points = 0;
+  long turning_points = 0;
+  std::vector<double> turning_point_omegas;  // rad/s, interpolated where d omega / ds = 0
+  std::vector<long> turning_point_indices;   // index of the first point after each fold
+  long corrector_iterations = 0;
+  long residual_evaluations = 0;
+  long jacobian_evaluations = 0;
+  double wall_time_s = 0.0;
+  double aft_time_s = 0.0;     // element sampling, FFTs and AFT Jacobian assembly
+  double linear_time_s = 0.0;  // dynamic-stiffness factorisations and condensation
+  double stability_time_s = 0.0;
+  bool reached_end = false;    // continuation: to_omega reached
+  bool ok() const { return status == "ok"; }
+  std::string brief() const;
+};
+
+}  // namespace rub

@@ -1,0 +1,176 @@
+// The linear part of harmonic balance condensed onto the non-linear DOFs (see
+// condensation.hpp for the equations).
+
+#include "rub/harmonic/condensation.hpp"
+
+#include <Eigen/LU>
+#include <Eigen/SparseLU>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "rub/harmonic/solution.hpp"
+#include "rub/model/error.hpp"
+
+namespace rub {
+namespace {
+
+using Complex = std::complex<double>;
+using ComplexSparse = Eigen::SparseMatrix<Complex>;
+
+SparseMatrix from_triplets(Index n, const std::vector<Triplet>& triplets) {
+  SparseMatrix a(n, n);
+  a.setFromTriplets(triplets.begin(), triplets.end());
+  return a;
+}
+
+}  // namespace
+
+LinearPart::LinearPart(const LinearModel& model, std::vector<const Element*> linear,
+                       std::vector<const Element*> loads, std::vector<Index> nonlinear_dofs,
+                       int harmonics, int samples, int nu)
+    : model_(model),
+      linear_(std::move(linear)),
+      loads_(std::move(loads)),
+      nl_(std::move(nonlinear_dofs)),
+      h_(harmonics),
+      n_(samples),
+      nu_(nu),
+      aft_(harmonics, samples),
+      blocks_(static_cast<size_t>(harmonics + 1)),
+      loads_k_(static_cast<size_t>(harmonics + 1)) {
+  for (const Element* e : loads_)
+    for (Index d : e->dofs()) load_rows_.push_back(d);
+  std::sort(load_rows_.begin(), load_rows_.end());
+  load_rows_.erase(std::unique(load_rows_.begin(), load_rows_.end()), load_rows_.end());
+}
+
+SparseMatrix LinearPart::stiffness(double omega) const {
+  std::vector<Triplet> t;
+  for (const Element* e : linear_) e->linear_matrices(omega, nullptr, &t);
+  SparseMatrix k = model_.stiffness_at(omega);
+  if (!t.empty()) k += from_triplets(model_.size(), t);
+  return k;
+}
+
+SparseMatrix LinearPart::damping(double omega) const {
+  std::vector<Triplet> t;
+  for (const Element* e : linear_) e->linear_matrices(omega, &t, nullptr);
+  return from_triplets(model_.size(), t);
+}
+
+bool LinearPart::load_amplitudes(double omega, std::vector<Eigen::VectorXcd>* out) {
+  const Index n = model_.size();
+  out->assign(static_cast<size_t>(h_ + 1), Eigen::VectorXcd::Zero(n));
+  if (load_rows_.empty()) return true;
+  const Index rows = static_cast<Index>(load_rows_.size());
+  Eigen::MatrixXd samples = Eigen::MatrixXd::Zero(n_, rows);
+  const double w = omega / nu_;
+  for (const Element* e : loads_) {
+    const auto dofs = e->dofs();
+    const Index ne = static_cast<Index>(dofs.size());
+    Eigen::VectorXd zero = Eigen::VectorXd::Zero(ne), f(ne);
+    std::vector<Index> col(dofs.size());
+    for (size_t i = 0; i < dofs.size(); ++i)
+      col[i] = std::lower_bound(load_rows_.begin(), load_rows_.end(), dofs[i]) - load_rows_.begin();
+    for (int s = 0; s < n_; ++s) {
+      // t_n = n T / N with T = 2 pi / w; theta = omega t.
+      const double t = (w > 0.0) ? 2.0 * std::numbers::pi * s / (n_ * w) : 0.0;
+      const Instant at{t, omega * t, omega, 0.0};
+      const Status st = e->evaluate(Step{at, at}, zero, zero, nullptr, f, nullptr, nullptr,
+                                    nullptr);
+      if (st != Status::ok || !f.allFinite()) {
+        message_ = e->describe() + " failed at omega = " + std::to_string(omega) + " rad/s";
+        return false;
+      }
+      for (Index i = 0; i < ne; ++i) samples(s, col[static_cast<size_t>(i)]) += f[i];
+    }
+  }
+  Eigen::MatrixXd coef(rows, 2 * h_ + 1);
+  aft_.forward(samples, coef);
+  for (Index r = 0; r < rows; ++r) {
+    const Index row = load_rows_[static_cast<size_t>(r)];
+    (*out)[0][row] = coef(r, 0);
+    for (int k = 1; k <= h_; ++k)
+      (*out)[static_cast<size_t>(k)][row] = Complex(coef(r, cosine_column(k)),
+                                                    -coef(r, sine_column(k)));
+  }
+  return true;
+}
+
+bool LinearPart::update(double omega, bool derivatives) {
+  if (valid_ && omega == omega_ && (!derivatives || derivatives_)) return true;
+  valid_ = false;
+  omega_ = -1.0;  // the blocks are rewritten below
+  const Index n = model_.size();
+  const Index m = static_cast<Index>(nl_.size());
+  const ComplexSparse kc = stiffness(omega).cast<Complex>();
+  const ComplexSparse cc = damping(omega).cast<Complex>();
+  const ComplexSparse mc = model_.mass().cast<Complex>();
+  if (!load_amplitudes(omega, &loads_k_)) return false;
+
+  ComplexSparse dk, dc;
+  std::vector<Eigen::VectorXcd> dp;
+  if (derivatives) {
+    const double h = 1e-6 * std::max(std::abs(omega), 1.0);
+    dk = ((stiffness(omega + h) - stiffness(omega - h)) / (2.0 * h)).cast<Complex>();
+    dc = ((damping(omega + h) - damping(omega - h)) / (2.0 * h)).cast<Complex>();
+    std::vector<Eigen::VectorXcd> pp, pm;
+    if (!load_amplitudes(omega + h, &pp) || !load_amplitudes(omega - h, &pm)) return false;
+    dp.resize(pp.size());
+    for (size_t k = 0; k < pp.size(); ++k) dp[k] = (pp[k] - pm[k]) / (2.0 * h);
+  }
+
+  Eigen::MatrixXcd b = Eigen::MatrixXcd::Zero(n, m);
+  for (Index j = 0; j < m; ++j) b(nl_[static_cast<size_t>(j)], j) = 1.0;
+  const double w = omega / nu_;
+  Eigen::SparseLU<ComplexSparse, Eigen::COLAMDOrdering<int>> lu;
+  for (int k = 0; k <= h_; ++k) {
+    HarmonicBlock& blk = blocks_[static_cast<size_t>(k)];
+    const double kw = k * w;
+    ComplexSparse d = kc + Complex(0.0, kw) * cc - (kw * kw) * mc;
+    d.makeCompressed();
+    lu.compute(d);
+    std::ostringstream where;
+    where << "the dynamic stiffness of harmonic " << k << " at omega = " << omega
+          << " rad/s is singular";
+    if (lu.info() != Eigen::Success) {
+      message_ = where.str() + " (" + lu.lastErrorMessage() + ")";
+      return false;
+    }
+    blk.x = lu.solve(b);
+    blk.z = lu.solve(loads_k_[static_cast<size_t>(k)]);
+    Eigen::MatrixXcd r(m, m);
+    blk.qlin.resize(m);
+    for (Index i = 0; i < m; ++i) {
+      r.row(i) = blk.x.row(nl_[static_cast<size_t>(i)]);
+      blk.qlin[i] = blk.z[nl_[static_cast<size_t>(i)]];
+    }
+    Eigen::PartialPivLU<Eigen::MatrixXcd> rlu;
+    if (m > 0) {
+      rlu.compute(r);
+      blk.s = rlu.inverse();
+    } else {
+      blk.s.resize(0, 0);
+    }
+    if (!blk.x.allFinite() || !blk.z.allFinite() || !blk.s.allFinite()) {
+      message_ = where.str();
+      return false;
+    }
+    if (derivatives) {
+      const Eigen::MatrixXcd y = lu.transpose().solve(b);
+      ComplexSparse dd = dk + Complex(0.0, static_cast<double>(k) / nu_) * cc +
+                         Complex(0.0, kw) * dc - (2.0 * k * k * w / nu_) * mc;
+      const Eigen::MatrixXcd dr = -(y.transpose() * (dd * blk.x));
+      blk.ds = -(blk.s * dr * blk.s);
+      blk.dqlin = y.transpose() * (dp[static_cast<size_t>(k)] - dd * blk.z);
+    }
+  }
+  omega_ = omega;
+  derivatives_ = derivatives;
+  valid_ = true;
+  return true;
+}
+
+}  // namespace rub
