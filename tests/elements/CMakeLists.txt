@@ -1,3 +1,4 @@
 # Element library tests: one file per element (label unit).
-rub_add_test(test_textbook SOURCES test_textbook.cpp LIBS rub::elements)
-rub_add_test(test_schedule SOURCES test_schedule.cpp LIBS rub::elements)
+foreach(t textbook schedule damping gyroscopic loads centreline_snub)
+  rub_add_test(test_${t} SOURCES test_${t}.cpp LIBS rub::elements)
+endforeach()

@@ -7,9 +7,11 @@
 // for, and holds the analytic dfdq and dfdv against central finite differences
 // of the force: step h_j = h0 * max(scale_j, |x_j|) with h0 = eps^(1/3), and the
 // relative error of an entry
-//   |J_ij - D_ij| / max(|J_ij|, |D_ij|, floor * max_ij max(|J|, |D|), tiny)
-// so that entries many orders below the largest (finite-difference noise) do
-// not dominate. The result holds the worst relative error of each Jacobian.
+//   max(0, |J_ij - D_ij| - noise_j) / max(|J_ij|, |D_ij|, floor * max_ij max(|J|, |D|), tiny)
+// where noise_j = 4 eps max|f| / h_j bounds the round-off of the difference
+// quotient (entries below what differences can resolve are not judged) and the
+// floor keeps entries many orders below the largest from dominating. The result
+// holds the worst relative error of each Jacobian.
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -49,7 +51,7 @@ struct GradientCheckResult {
 namespace detail {
 
 inline double worst_relative_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& d,
-                                   double floor) {
+                                   const Eigen::VectorXd& noise, double floor) {
   if (a.size() == 0) return 0.0;
   const double largest = std::max(a.cwiseAbs().maxCoeff(), d.cwiseAbs().maxCoeff());
   const double level = std::max(floor * largest, std::numeric_limits<double>::min());
@@ -57,7 +59,8 @@ inline double worst_relative_error(const Eigen::MatrixXd& a, const Eigen::Matrix
   for (Eigen::Index j = 0; j < a.cols(); ++j)
     for (Eigen::Index i = 0; i < a.rows(); ++i) {
       const double denom = std::max({std::abs(a(i, j)), std::abs(d(i, j)), level});
-      worst = std::max(worst, std::abs(a(i, j) - d(i, j)) / denom);
+      const double diff = std::max(0.0, std::abs(a(i, j) - d(i, j)) - noise[j]);
+      worst = std::max(worst, diff / denom);
     }
   return worst;
 }
@@ -115,6 +118,8 @@ inline GradientCheckResult check_gradients(const Element& element, const Step& s
   const double h0 = options.relative_step;
   r.dfdq_fd.resize(n, n);
   r.dfdv_fd.resize(n, n);
+  Eigen::VectorXd noise_q(n), noise_v(n);
+  const double eps = std::numeric_limits<double>::epsilon();
   for (Eigen::Index j = 0; j < n; ++j) {
     {
       const double h = h0 * std::max(options.q_scale, std::abs(q[j]));
@@ -122,8 +127,11 @@ inline GradientCheckResult check_gradients(const Element& element, const Step& s
       qp[j] += h;
       qm[j] -= h;
       const double step_taken = qp[j] - qm[j];  // exact representable difference
-      r.dfdq_fd.col(j) = (detail::force_at(element, step, qp, v, committed) -
-                          detail::force_at(element, step, qm, v, committed)) / step_taken;
+      const Eigen::VectorXd fp = detail::force_at(element, step, qp, v, committed);
+      const Eigen::VectorXd fm = detail::force_at(element, step, qm, v, committed);
+      r.dfdq_fd.col(j) = (fp - fm) / step_taken;
+      noise_q[j] = 4.0 * eps * std::max(fp.cwiseAbs().maxCoeff(), fm.cwiseAbs().maxCoeff()) /
+                   step_taken;
     }
     {
       const double h = h0 * std::max(options.v_scale, std::abs(v[j]));
@@ -131,13 +139,16 @@ inline GradientCheckResult check_gradients(const Element& element, const Step& s
       vp[j] += h;
       vm[j] -= h;
       const double step_taken = vp[j] - vm[j];
-      r.dfdv_fd.col(j) = (detail::force_at(element, step, q, vp, committed) -
-                          detail::force_at(element, step, q, vm, committed)) / step_taken;
+      const Eigen::VectorXd fp = detail::force_at(element, step, q, vp, committed);
+      const Eigen::VectorXd fm = detail::force_at(element, step, q, vm, committed);
+      r.dfdv_fd.col(j) = (fp - fm) / step_taken;
+      noise_v[j] = 4.0 * eps * std::max(fp.cwiseAbs().maxCoeff(), fm.cwiseAbs().maxCoeff()) /
+                   step_taken;
     }
   }
   if (r.outputs_written) {
-    r.dfdq_error = detail::worst_relative_error(r.dfdq, r.dfdq_fd, options.floor);
-    r.dfdv_error = detail::worst_relative_error(r.dfdv, r.dfdv_fd, options.floor);
+    r.dfdq_error = detail::worst_relative_error(r.dfdq, r.dfdq_fd, noise_q, options.floor);
+    r.dfdv_error = detail::worst_relative_error(r.dfdv, r.dfdv_fd, noise_v, options.floor);
   } else {
     r.dfdq_error = r.dfdv_error = std::numeric_limits<double>::infinity();
   }
