@@ -107,7 +107,8 @@ TEST_CASE("the Jeffcott example: every v1 section is read") {
   CHECK(c.timedomain.dt_min == 1e-10);
   CHECK(c.harmonic.harmonics == 7);
   CHECK(c.harmonic.samples == 64);
-  CHECK_FALSE(c.harmonic.continuation);
+  CHECK_FALSE(c.harmonic.is_continuation());
+  CHECK(c.harmonic.from_omega == 280.0);  // one point at the [speed] omega
   CHECK(c.output.interval == 1e-4);
   CHECK(c.output.dir == (kExamples / "out/jeffcott_snub").lexically_normal());
   REQUIRE(c.output.channels.size() == 4);
@@ -191,7 +192,8 @@ TEST_CASE("wrong types and out-of-range values name the key and the constraint")
   CHECK(m.find(">= 0") != std::string::npos);
   CHECK(error_of(kBase + "[harmonic]\nharmonics = 0\n").find("harmonics = 0: must be >= 1") !=
         std::string::npos);
-  CHECK(error_of(kBase + "[harmonic]\nharmonics = 4\nsamples = 8\n").find("samples = 8: must be >= 9") !=
+  CHECK(error_of(kBase + "[harmonic]\nharmonics = 4\nsamples = 8\n")
+            .find("case.toml:21:1: [harmonic] samples = 8: must be 0 (automatic) or > 2 * harmonics") !=
         std::string::npos);
   CHECK(error_of(kBase + "[harmonic]\nfrom_hz = 10.0\n").find("from_hz = 10.0: needs to_hz") !=
         std::string::npos);
@@ -211,11 +213,20 @@ TEST_CASE("wrong types and out-of-range values name the key and the constraint")
 TEST_CASE("harmonic speed ranges are converted to rad/s") {
   const Case c = load_case_text(kBase + "[harmonic]\nfrom_hz = 10.0\nto_hz = 20.0\nstep = 0.5\n",
                                 scratch("h") / "case.toml");
-  CHECK(c.harmonic.continuation);
-  CHECK(c.harmonic.omega_from == doctest::Approx(2 * M_PI * 10.0).epsilon(1e-15));
-  CHECK(c.harmonic.omega_to == doctest::Approx(2 * M_PI * 20.0).epsilon(1e-15));
-  CHECK(c.harmonic.step == doctest::Approx(2 * M_PI * 0.5).epsilon(1e-15));
-  CHECK(c.harmonic.samples == 32);  // smallest power of two >= 4 H = 20
+  CHECK(c.harmonic.is_continuation());
+  CHECK(c.harmonic.from_omega == doctest::Approx(2 * M_PI * 10.0).epsilon(1e-15));
+  CHECK(c.harmonic.to_omega == doctest::Approx(2 * M_PI * 20.0).epsilon(1e-15));
+  CHECK(c.harmonic.step == doctest::Approx(2 * M_PI * 0.5).epsilon(1e-15));  // in Hz like the range
+  CHECK(c.harmonic.samples == 0);              // automatic ...
+  CHECK(c.harmonic.resolved_samples() == 32);  // ... the smallest power of two > 4 H = 28
+  const Case r = load_case_text(kBase + "[harmonic]\nfrom_rpm = 600.0\nto_rpm = 1200.0\nharmonics = 3\n",
+                                scratch("h") / "case.toml");
+  CHECK(r.harmonic.from_omega == doctest::Approx(20 * M_PI).epsilon(1e-15));
+  CHECK(r.harmonic.harmonics == 3);
+  CHECK(error_of(kBase + "[harmonic]\nfrom_hz = 1.0\nto_hz = 2.0\nfrom_omega = 1.0\nto_omega = 3.0\n")
+            .find("give one speed range only") != std::string::npos);
+  CHECK(error_of(kBase + "[harmonic]\nstability = \"lyapunov\"\n").find("case.toml:20:1: [harmonic] stability") !=
+        std::string::npos);
 }
 
 TEST_CASE("--set overrides any key before checking") {

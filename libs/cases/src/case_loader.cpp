@@ -172,7 +172,7 @@ Case build_case(toml::table& root, CaseContext& ctx, const std::filesystem::path
       top.allow(section);
     }
   bind_timedomain(top.child("timedomain"), options.purpose, &c.timedomain, &c.duration);
-  bind_harmonic(top.child("harmonic"), &c.harmonic);
+  bind_harmonic(top.child("harmonic"), c.schedule->at(0.0).omega, &c.harmonic);
   bind_output(top.child("output"), stem, &c);
 
   top.check_unknown();

@@ -61,14 +61,32 @@ void bind_timedomain(const TomlParams& p, CasePurpose purpose, MarcherOptions* o
   }
 }
 
-void bind_harmonic(const TomlParams& p, HarmonicSettings* h) {
-  h->harmonics = at_least(p, "harmonics", p.integer_or("harmonics", h->harmonics), 1);
-  long smallest = 1;
-  while (smallest < 4L * h->harmonics) smallest *= 2;
-  h->samples = at_least(p, "samples", p.integer_or("samples", smallest), 2L * h->harmonics + 1);
-  h->nu = at_least(p, "nu", p.integer_or("nu", h->nu), 1);
+void bind_harmonic(const TomlParams& p, double omega0, HarmonicOptions* h) {
+  const HarmonicOptions d;
+  auto integer = [&](std::string_view key, int fallback) {
+    const long x = p.integer_or(key, fallback);
+    if (x < -1000000000L || x > 1000000000L) throw p.error(key, "is out of range");
+    return static_cast<int>(x);
+  };
+  h->harmonics = integer("harmonics", d.harmonics);
+  h->samples = integer("samples", d.samples);
+  h->nu = integer("nu", d.nu);
+  h->tolerance = p.number_or("tolerance", d.tolerance);
+  h->absolute_tolerance = p.number_or("absolute_tolerance", d.absolute_tolerance);
+  h->max_iterations = integer("max_iterations", d.max_iterations);
+  h->linear_solver = p.string_or("linear_solver", d.linear_solver);
+  h->max_points = integer("max_points", d.max_points);
+  h->target_iterations = integer("target_iterations", d.target_iterations);
+  h->max_tangent_angle = p.number_or("max_tangent_angle", d.max_tangent_angle);
+  h->amplitude_scale = p.number_or("amplitude_scale", d.amplitude_scale);
+  h->stability = p.string_or("stability", d.stability);
+  h->hill_sorting = p.string_or("hill_sorting", d.hill_sorting);
+  h->hill_max_size = integer("hill_max_size", d.hill_max_size);
+  h->shooting_steps = integer("shooting_steps", d.shooting_steps);
+  h->stability_tolerance = p.number_or("stability_tolerance", d.stability_tolerance);
 
-  // A speed range: exactly one pair of from_/to_ keys in Hz, rad/s or rpm.
+  // A speed range: exactly one pair of from_/to_ keys in Hz, rad/s or rpm;
+  // step, min_step, max_step (0: automatic) are in the unit of the range.
   struct Unit {
     const char* from;
     const char* to;
@@ -81,43 +99,41 @@ void bind_harmonic(const TomlParams& p, HarmonicSettings* h) {
     const bool f = p.has(u.from), t = p.has(u.to);
     if (f != t) throw p.error(f ? u.from : u.to, std::string("needs ") + (f ? u.to : u.from));
     if (!f) continue;
-    if (unit) throw p.error(u.from, std::string("give one speed range only (already ") + unit->from + ")");
+    if (unit)
+      throw p.error(u.from, std::string("give one speed range only (already ") + unit->from + ")");
     unit = &u;
   }
-  h->continuation = unit != nullptr;
   if (unit) {
     const double from = p.number(unit->from), to = p.number(unit->to);
     non_negative(p, unit->from, from);
     non_negative(p, unit->to, to);
     if (from == to) throw p.error(unit->to, std::string("must differ from ") + unit->from);
-    h->omega_from = from * unit->to_rad_s;
-    h->omega_to = to * unit->to_rad_s;
-    // step, min_step, max_step are in the unit of the range.
-    const double step = p.number_or("step", std::abs(to - from) / 100.0);
-    positive(p, "step", step);
-    const double min_step = p.number_or("min_step", step / 1000.0);
-    positive(p, "min_step", min_step);
-    const double max_step = p.number_or("max_step", 10.0 * step);
-    positive(p, "max_step", max_step);
-    if (!(min_step <= step)) throw p.error("min_step", "must be <= step");
-    if (!(max_step >= step)) throw p.error("max_step", "must be >= step");
-    h->step = step * unit->to_rad_s;
-    h->min_step = min_step * unit->to_rad_s;
-    h->max_step = max_step * unit->to_rad_s;
+    h->from_omega = from * unit->to_rad_s;
+    h->to_omega = to * unit->to_rad_s;
+    h->step = p.number_or("step", 0.0) * unit->to_rad_s;
+    h->min_step = p.number_or("min_step", 0.0) * unit->to_rad_s;
+    h->max_step = p.number_or("max_step", 0.0) * unit->to_rad_s;
   } else {
     for (const char* key : {"step", "min_step", "max_step"})
       if (p.has(key))
         throw p.error(key, "only meaningful with a speed range (from_hz/to_hz, "
                            "from_omega/to_omega or from_rpm/to_rpm)");
+    h->from_omega = h->to_omega = omega0;
   }
-  h->max_points = at_least(p, "max_points", p.integer_or("max_points", h->max_points), 1);
-  h->tolerance = p.number_or("tolerance", h->tolerance);
-  positive(p, "tolerance", h->tolerance);
-  h->max_iterations =
-      at_least(p, "max_iterations", p.integer_or("max_iterations", h->max_iterations), 1);
-  h->stability = p.string_or("stability", h->stability);
-  if (h->stability != "floquet" && h->stability != "hill" && h->stability != "none")
-    throw p.error("stability", "expected one of floquet, hill, none");
+  try {
+    h->validate();
+  } catch (const InputError& e) {
+    // "[harmonic] key = value: what": locate the key.
+    const std::string m = e.what();
+    const std::string prefix = "[harmonic] ";
+    std::string key;
+    if (m.rfind(prefix, 0) == 0) key = m.substr(prefix.size(), m.find(' ', prefix.size()) - prefix.size());
+    const bool ranged = key == "step" || key == "min_step" || key == "max_step" ||
+                        key == "from_omega" || key == "to_omega";
+    throw InputError((key.empty() || (ranged && unit && unit->to_rad_s != 1.0) ? p.locate_table()
+                                                                               : p.locate(key)) +
+                     ": " + m);
+  }
 }
 
 }  // namespace rub::detail

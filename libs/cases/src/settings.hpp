@@ -8,7 +8,8 @@ namespace rub::detail {
 // [timedomain] -> MarcherOptions and the duration (required for a transient run).
 void bind_timedomain(const TomlParams& p, CasePurpose purpose, MarcherOptions* o,
                      double* duration);
-// [harmonic] -> HarmonicSettings (speeds converted to rad/s).
-void bind_harmonic(const TomlParams& p, HarmonicSettings* h);
+// [harmonic] -> HarmonicOptions (speeds converted to rad/s; without a range,
+// from_omega = to_omega = omega0, the speed at t = 0).
+void bind_harmonic(const TomlParams& p, double omega0, HarmonicOptions* h);
 
 }  // namespace rub::detail

@@ -19,27 +19,11 @@
 
 #include "rub/elements/element.hpp"
 #include "rub/elements/schedule.hpp"
+#include "rub/harmonic/options.hpp"
 #include "rub/model/linear_model.hpp"
 #include "rub/timedomain/marcher.hpp"
 
 namespace rub {
-
-// [harmonic]: settings of the harmonic-balance solver (rubhb).
-struct HarmonicSettings {
-  int harmonics = 5;       // H, harmonics of the base frequency w = omega / nu
-  int samples = 0;         // AFT time samples per period, >= 2H + 1 (resolved: power of 2 >= 4H)
-  int nu = 1;              // sub-harmonic order: w = omega / nu
-  bool continuation = false;  // true: a range from omega_from to omega_to
-  double omega_from = 0.0;    // rad/s
-  double omega_to = 0.0;      // rad/s
-  double step = 0.0;          // rad/s, initial continuation step in speed
-  double min_step = 0.0;      // rad/s
-  double max_step = 0.0;      // rad/s
-  int max_points = 1000;
-  double tolerance = 1e-8;    // corrector: relative residual norm
-  int max_iterations = 50;    // corrector iterations per point
-  std::string stability = "floquet";  // floquet | hill | none
-};
 
 // One output channel of history.csv.
 struct Channel {
@@ -75,7 +59,9 @@ struct Case {
   Eigen::VectorXd q0, v0;          // [initial], zero by default
   MarcherOptions timedomain;
   double duration = 0.0;           // [timedomain] duration, s (0 when absent)
-  HarmonicSettings harmonic;
+  // [harmonic], bound to the solver's options; without a speed range in the file
+  // from_omega = to_omega = the [speed] omega at t = 0 (one point).
+  HarmonicOptions harmonic;
   OutputSettings output;
   std::string resolved;            // the resolved case as TOML text
 
