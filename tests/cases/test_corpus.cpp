@@ -1,0 +1,128 @@
+// The bad-input corpus (tests/corpus): runs the rubtm executable on every
+// NN_name.toml there and asserts, for each: exit status 2 (not a signal, not a
+// crash), and stderr naming the file (with the line where there is one) and
+// containing the expected fragment.
+//
+// Each corpus file opens with comment lines:
+//   # <what is wrong>
+//   # expect: <fragment of the message>
+//   # where: <file[:line]>, e.g. 07_unknown_key.toml:14 or truncated_K.mtx:5
+//   # args: <extra arguments>         (optional)
+//   # case: <case path to pass instead of this file>  (optional)
+#include <doctest/doctest.h>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <optional>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+extern char** environ;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Entry {
+  fs::path file;
+  std::string expect, where;
+  std::vector<std::string> args;
+  std::string case_arg;
+};
+
+Entry parse(const fs::path& file) {
+  Entry e;
+  e.file = file;
+  e.case_arg = file.string();
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line) && line.rfind("#", 0) == 0) {
+    auto value = [&](const std::string& key) -> std::optional<std::string> {
+      const std::string tag = "# " + key + ": ";
+      if (line.rfind(tag, 0) != 0) return std::nullopt;
+      return line.substr(tag.size());
+    };
+    if (auto v = value("expect")) e.expect = *v;
+    if (auto v = value("where")) e.where = *v;
+    if (auto v = value("case")) e.case_arg = (file.parent_path() / *v).string();
+    if (auto v = value("args")) {
+      std::istringstream s(*v);
+      std::string a;
+      while (s >> a) e.args.push_back(a);
+    }
+  }
+  return e;
+}
+
+struct Run {
+  int status = 0;
+  std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Run run_rubtm(const std::vector<std::string>& args, const fs::path& scratch) {
+  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<std::string> all = {RUB_RUBTM};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  Run r;
+  const int rc = posix_spawn(&pid, RUB_RUBTM, &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  REQUIRE(rc == 0);
+  REQUIRE(waitpid(pid, &r.status, 0) == pid);
+  r.err = slurp(err);
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("every corpus file is rejected with exit 2 and a message naming the file and line") {
+  const fs::path corpus = RUB_CORPUS_DIR;
+  std::vector<fs::path> files;
+  for (const auto& f : fs::directory_iterator(corpus))
+    if (f.path().extension() == ".toml") files.push_back(f.path());
+  std::sort(files.begin(), files.end());
+  CHECK(files.size() >= 40);
+  const fs::path scratch = fs::temp_directory_path() / ("rub_test_corpus_" + std::to_string(getpid()));
+  fs::create_directories(scratch);
+  int checked = 0;
+  for (const auto& file : files) {
+    const Entry e = parse(file);
+    CAPTURE(file.filename().string());
+    REQUIRE_FALSE(e.expect.empty());
+    REQUIRE_FALSE(e.where.empty());
+    std::vector<std::string> args = {e.case_arg, "-o", (scratch / "out").string()};
+    args.insert(args.end(), e.args.begin(), e.args.end());
+    const Run r = run_rubtm(args, scratch);
+    CAPTURE(r.err);
+    CHECK_FALSE(WIFSIGNALED(r.status));
+    REQUIRE(WIFEXITED(r.status));
+    CHECK(WEXITSTATUS(r.status) == 2);
+    CHECK(r.err.find(e.where) != std::string::npos);
+    CHECK(r.err.find(e.expect) != std::string::npos);
+    // One message, no stack of noise: a single line ending in a newline.
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    ++checked;
+  }
+  MESSAGE(checked << " corpus files checked");
+  fs::remove_all(scratch);
+}
