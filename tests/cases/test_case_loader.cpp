@@ -314,7 +314,7 @@ omega = 10.0
     FAIL("expected an InputError");
   } catch (const InputError& e) {
     const std::string m = e.what();
-    CHECK(m.find("case.toml:3:1: [model] stiffness:") != std::string::npos);
+    CHECK(m.find("case.toml:1:1: [model]: ") != std::string::npos);
     CHECK(m.find("K.mtx") != std::string::npos);
   }
 }
@@ -323,4 +323,21 @@ TEST_CASE("TOML syntax errors name the line and column") {
   const std::string m = error_of("title = \"x\"\n[model\nmass = 1\n");
   CHECK(m.find("case.toml:2:") != std::string::npos);
   CHECK(m.find("TOML syntax error") != std::string::npos);
+}
+
+TEST_CASE("a DMIG punch file gives the matrices and the DOF map from its cards") {
+  const fs::path d = scratch("dmig");
+  const std::string pch = (fs::path(RUB_EXAMPLES_DIR) / "../../tests/corpus/data/dmig_good.pch").lexically_normal().string();
+  const std::string text = "[model]\nmass = \"" + pch + "\"\nmass_name = \"MAAX\"\nstiffness = \"" + pch +
+                           "\"\nstiffness_name = \"KAAX\"\n[speed]\nomega = 1.0\n";
+  const Case c = load_case_text(text, d / "case.toml");
+  REQUIRE(c.model->size() == 4);
+  CHECK(c.model->dofs().label(0) == "q7");
+  CHECK(c.model->dofs().label(1) == "101.x");
+  CHECK(c.model->dofs().label(3) == "102.rz");
+  CHECK(c.model->stiffness().coeff(0, 0) == 4.0e3);    // "04.+3"
+  CHECK(c.model->stiffness().coeff(1, 1) == 3.5e5);    // "3.5+5"
+  CHECK(c.model->stiffness().coeff(0, 1) == -1.0e3);   // "-1.0D+3", mirrored from the upper triangle
+  CHECK(c.model->mass().coeff(2, 1) == 0.125);         // "1.25-1"
+  CHECK(c.output.channels.size() == 4);                // every DOF by default
 }

@@ -5,16 +5,18 @@
 // Files:   mass = "M.mtx", stiffness = "K.mtx", dofs = "dofs.csv" (.mtx, .op4), or
 //          mass = "model.pch" with mass_name = "MAAX" (DMIG; dofs from the cards,
 //          or a CSV); op4 files take an optional mass_name / stiffness_name.
-// Speed-dependent stiffness: stiffness1 (inline or file, stiffness1_name),
-//          omega0 (rad/s, default 0), omega1 (rad/s), optional
-//          modulus = { omega = [...], factor = [...] }.
+//          Assembled by rub::read_model (rub/model/model_files.hpp).
+// Speed-dependent stiffness: stiffness1 (as mass and stiffness, stiffness1_name),
+//          omega0 (rad/s, default 0), omega1 (rad/s); optional
+//          modulus = { omega = [...], factor = [...] } (E(W)/E0), also without stiffness1.
+// Inline and file matrices are not mixed in one model.
 
 #include "model_section.hpp"
 
 #include <Eigen/SparseCore>
 #include <cmath>
 
-#include "rub/model/readers.hpp"
+#include "rub/model/model_files.hpp"
 
 namespace rub::detail {
 namespace {
@@ -57,60 +59,84 @@ SparseMatrix inline_matrix(const TomlParams& m, const std::string& key) {
   return a;
 }
 
-struct FileMatrix {
-  SparseMatrix matrix;
-  std::optional<DofMap> dofs;  // DMIG only
-};
-
-FileMatrix file_matrix(const TomlParams& m, const std::string& key) {
+std::filesystem::path existing_file(const TomlParams& m, const std::string& key) {
   const std::filesystem::path p = m.path(key);
-  const std::string name_key = key + "_name";
   if (!std::filesystem::exists(p)) throw m.error(key, "file not found: " + p.string());
   const std::string ext = lower_extension(p);
-  FileMatrix out;
-  try {
-    if (ext == ".pch" || ext == ".dmig" || ext == ".op4") {
-      // TODO(cases): call read_dmig / read_op4 once the model library provides them.
-      throw m.error(key, "NASTRAN " + ext + " model files are not readable by the case loader yet");
-    } else if (ext == ".mtx") {
-      m.allow(name_key);
-      out.matrix = read_matrix_market(p);
-    } else {
-      throw m.error(key, "unknown matrix file type '" + ext + "': expected .mtx, .op4 or .pch");
-    }
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    // Errors about our own keys already carry the case location.
-    if (what.rfind(m.locate(key), 0) == 0 || what.rfind(m.locate(name_key), 0) == 0) throw;
-    throw InputError(m.locate(key) + ": [model] " + key + ": " + what);
-  }
-  return out;
+  if (ext != ".mtx" && ext != ".pch" && ext != ".dmig" && ext != ".op4")
+    throw m.error(key, "unknown matrix file type '" + ext + "': expected .mtx, .op4 or .pch");
+  return p;
 }
 
-FileMatrix matrix(const TomlParams& m, const std::string& key) {
+void read_modulus(const TomlParams& m, std::vector<double>* omega, std::vector<double>* factor) {
+  if (!m.has("modulus")) return;
+  const TomlParams mod = m.child("modulus");
+  *omega = mod.numbers("omega");
+  *factor = mod.numbers("factor");
+  if (omega->size() != factor->size() || omega->empty())
+    throw mod.error("factor", "must have one entry per speed in omega");
+  for (size_t i = 0; i < factor->size(); ++i) {
+    if (!((*factor)[i] > 0.0)) throw mod.error("factor", "entries must be > 0");
+    if (i > 0 && !((*omega)[i] > (*omega)[i - 1])) throw mod.error("omega", "must be strictly increasing");
+  }
+}
+
+void read_speeds(const TomlParams& m, double* omega0, double* omega1) {
+  *omega0 = m.number_or("omega0", 0.0);
+  *omega1 = m.number("omega1");
+  if (!(*omega0 >= 0.0) || !std::isfinite(*omega0)) throw m.error("omega0", "must be >= 0");
+  if (!(*omega1 >= 0.0) || !std::isfinite(*omega1)) throw m.error("omega1", "must be >= 0");
+  if (*omega1 == *omega0) throw m.error("omega1", "must differ from omega0");
+}
+
+// Every matrix a file: read_model places and checks them.
+std::unique_ptr<LinearModel> file_model(const TomlParams& m) {
+  ModelFiles f;
+  f.mass = existing_file(m, "mass");
+  f.stiffness = existing_file(m, "stiffness");
+  f.mass_name = m.string_or("mass_name", "");
+  f.stiffness_name = m.string_or("stiffness_name", "");
+  if (m.has("dofs")) {
+    if (!m.node("dofs")->is_string())
+      throw m.error("dofs", "with matrix files, dofs is a DOF-map CSV file name");
+    f.dofs = m.path("dofs");
+    if (!std::filesystem::exists(f.dofs)) throw m.error("dofs", "file not found: " + f.dofs.string());
+  }
+  if (m.has("stiffness1")) {
+    if (!m.node("stiffness1")->is_string())
+      throw m.error("stiffness1", "must be a file like mass and stiffness");
+    f.stiffness1 = existing_file(m, "stiffness1");
+    f.stiffness1_name = m.string_or("stiffness1_name", "");
+    read_speeds(m, &f.omega0, &f.omega1);
+  } else {
+    for (const char* key : {"omega0", "omega1", "stiffness1_name"})
+      if (m.has(key)) throw m.error(key, "only meaningful with stiffness1 (a second stiffness)");
+  }
+  read_modulus(m, &f.modulus_omega, &f.modulus_factor);
+  f.source = m.locate_table() + ": [model]";
+  try {
+    return std::make_unique<LinearModel>(read_model(f));
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    if (what.rfind(f.source, 0) == 0) throw;
+    throw InputError(f.source + ": " + what);
+  }
+}
+
+SparseMatrix matrix(const TomlParams& m, const std::string& key) {
   const toml::node* n = m.node(key);
   if (!n) throw m.error(key, "missing (required here)");
-  if (n->is_array()) return {inline_matrix(m, key), std::nullopt};
-  if (n->is_string()) return file_matrix(m, key);
+  if (n->is_array()) return inline_matrix(m, key);
+  if (n->is_string())
+    throw m.error(key, "inline and file matrices cannot be mixed in one model");
   throw m.error(key, "expected an inline matrix [[...], ...] or a file name, got " + type_name(*n));
 }
 
-DofMap dof_map(const TomlParams& m, Index n, const std::optional<DofMap>& from_cards) {
+DofMap dof_map(const TomlParams& m, Index n) {
   const toml::node* d = m.node("dofs");
-  if (!d) {
-    if (from_cards) return *from_cards;
-    throw m.error("dofs", "missing: a DOF list (inline) or a DOF-map CSV file is required");
-  }
+  if (!d) throw m.error("dofs", "missing: a list of DOF labels, one per matrix row");
   DofMap map;
-  if (d->is_string()) {
-    const std::filesystem::path p = m.path("dofs");
-    if (!std::filesystem::exists(p)) throw m.error("dofs", "file not found: " + p.string());
-    try {
-      map = read_dof_csv(p);
-    } catch (const InputError& e) {
-      throw InputError(m.locate("dofs") + ": [model] dofs: " + std::string(e.what()));
-    }
-  } else {
+  {
     const std::vector<std::string> labels = m.strings("dofs");
     std::vector<std::string> partitions;
     if (m.has("partitions")) {
@@ -147,59 +173,41 @@ DofMap dof_map(const TomlParams& m, Index n, const std::optional<DofMap>& from_c
 }  // namespace
 
 std::unique_ptr<LinearModel> build_model(const TomlParams& m) {
-  FileMatrix mass = matrix(m, "mass");
-  FileMatrix stiffness = matrix(m, "stiffness");
-  if (stiffness.matrix.rows() != mass.matrix.rows() || stiffness.matrix.cols() != mass.matrix.cols())
-    throw m.error("stiffness", "is " + std::to_string(stiffness.matrix.rows()) + " x " +
-                                   std::to_string(stiffness.matrix.cols()) + " but mass is " +
-                                   std::to_string(mass.matrix.rows()) + " x " +
-                                   std::to_string(mass.matrix.cols()));
-  if (mass.matrix.rows() != mass.matrix.cols())
-    throw m.error("mass", "is " + std::to_string(mass.matrix.rows()) + " x " +
-                              std::to_string(mass.matrix.cols()) + ": must be square");
-  DofMap dofs = dof_map(m, mass.matrix.rows(), mass.dofs);
-  if (mass.dofs && stiffness.dofs && !m.has("dofs")) {
-    for (Index i = 0; i < dofs.size(); ++i)
-      if (stiffness.dofs->size() != dofs.size() || stiffness.dofs->label(i) != dofs.label(i))
-        throw m.error("stiffness", "its DMIG DOFs differ from the mass matrix's (row " +
-                                       std::to_string(i + 1) + ")");
-  }
+  const toml::node* mass_node = m.node("mass");
+  if (mass_node && mass_node->is_string()) return file_model(m);
+  SparseMatrix mass = matrix(m, "mass");
+  SparseMatrix stiffness = matrix(m, "stiffness");
+  if (stiffness.rows() != mass.rows())
+    throw m.error("stiffness", "is " + std::to_string(stiffness.rows()) + " x " +
+                                   std::to_string(stiffness.cols()) + " but mass is " +
+                                   std::to_string(mass.rows()) + " x " + std::to_string(mass.cols()));
+  DofMap dofs = dof_map(m, mass.rows());
 
   std::optional<SpeedStiffness> speed;
+  SpeedStiffness s;
+  read_modulus(m, &s.modulus_omega, &s.modulus_factor);
   if (m.has("stiffness1")) {
-    SpeedStiffness s;
-    FileMatrix k1 = matrix(m, "stiffness1");
-    if (k1.matrix.rows() != mass.matrix.rows() || k1.matrix.cols() != mass.matrix.cols())
-      throw m.error("stiffness1", "is " + std::to_string(k1.matrix.rows()) + " x " +
-                                      std::to_string(k1.matrix.cols()) + " but mass is " +
-                                      std::to_string(mass.matrix.rows()) + " x " +
-                                      std::to_string(mass.matrix.cols()));
-    s.k1 = std::move(k1.matrix);
-    s.omega0 = m.number_or("omega0", 0.0);
-    s.omega1 = m.number("omega1");
-    if (!(s.omega0 >= 0.0)) throw m.error("omega0", "must be >= 0");
-    if (!(s.omega1 >= 0.0)) throw m.error("omega1", "must be >= 0");
-    if (s.omega1 == s.omega0) throw m.error("omega1", "must differ from omega0");
-    if (m.has("modulus")) {
-      const TomlParams mod = m.child("modulus");
-      s.modulus_omega = mod.numbers("omega");
-      s.modulus_factor = mod.numbers("factor");
-      if (s.modulus_omega.size() != s.modulus_factor.size() || s.modulus_omega.empty())
-        throw mod.error("factor", "must have one entry per speed in omega");
-      for (size_t i = 0; i < s.modulus_factor.size(); ++i) {
-        if (!(s.modulus_factor[i] > 0.0)) throw mod.error("factor", "entries must be > 0");
-        if (i > 0 && !(s.modulus_omega[i] > s.modulus_omega[i - 1]))
-          throw mod.error("omega", "must be strictly increasing");
-      }
-    }
+    s.k1 = matrix(m, "stiffness1");
+    if (s.k1.rows() != mass.rows())
+      throw m.error("stiffness1", "is " + std::to_string(s.k1.rows()) + " x " +
+                                      std::to_string(s.k1.cols()) + " but mass is " +
+                                      std::to_string(mass.rows()) + " x " +
+                                      std::to_string(mass.cols()));
+    read_speeds(m, &s.omega0, &s.omega1);
     speed = std::move(s);
   } else {
-    for (const char* key : {"omega0", "omega1", "modulus"})
+    for (const char* key : {"omega0", "omega1"})
       if (m.has(key)) throw m.error(key, "only meaningful with stiffness1 (a second stiffness)");
+    if (!s.modulus_omega.empty()) {
+      s.k1 = stiffness;  // modulus factor only: K(W) = f_E(W) K0
+      s.omega0 = 0.0;
+      s.omega1 = 1.0;
+      speed = std::move(s);
+    }
   }
   const std::string source = m.locate_table() + ": [model]";
-  return std::make_unique<LinearModel>(std::move(mass.matrix), std::move(stiffness.matrix),
-                                       std::move(dofs), std::move(speed), source);
+  return std::make_unique<LinearModel>(std::move(mass), std::move(stiffness), std::move(dofs),
+                                       std::move(speed), source);
 }
 
 }  // namespace rub::detail
