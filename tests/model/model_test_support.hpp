@@ -2,13 +2,13 @@
 // Helpers of the libs/model tests: scratch files, captured InputError messages,
 // and the chain models whose modes have closed forms.
 
+#include <unistd.h>
+
 #include <Eigen/SparseCore>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 #include "rub/model/error.hpp"
 #include "rub/model/linear_model.hpp"
@@ -20,8 +20,8 @@ inline std::filesystem::path data_dir() { return RUB_MODEL_TEST_DATA; }
 // A scratch directory for one test executable, emptied on first use.
 inline std::filesystem::path scratch_dir() {
   static const std::filesystem::path dir = [] {
-    auto d = std::filesystem::temp_directory_path() /
-             ("rub_model_tests_" + std::to_string(::getpid()));
+    auto d =
+        std::filesystem::temp_directory_path() / ("rub_model_tests_" + std::to_string(::getpid()));
     std::filesystem::remove_all(d);
     std::filesystem::create_directories(d);
     return d;

@@ -12,9 +12,9 @@ namespace {
 
 Eigen::MatrixXd reference_stiffness() {
   Eigen::MatrixXd k(4, 4);
-  k << 4000, -1000, 0, 0,  //
+  k << 4000, -1000, 0, 0,            //
       -1000, 350000, 12.5, -125000,  //
-      0, 12.5, 275000, 0.001,  //
+      0, 12.5, 275000, 0.001,        //
       0, -125000, 0.001, 125000.5;
   return k;
 }
@@ -90,10 +90,11 @@ TEST_CASE("large-field DMIG with * continuations, lower triangle, another matrix
 TEST_CASE("fields that run into each other are cut by column") {
   // C = 1 ends in column 56 and A = -1.25+5 starts in column 57; A of the
   // second entry (1.-3) ends in column 32, touching the next grid's field.
-  const std::string text = kHeader6 + card({"DMIG", "K", "     101", "       1", "", "     101",
-                                            "       1", "-1.25+5", ""}) +
-                           card({"", "     102", "       1", "    1.-3"}) +
-                           card({"DMIG", "K", "102", "1", "", "102", "1", "2.5+5"});
+  const std::string text =
+      kHeader6 +
+      card({"DMIG", "K", "     101", "       1", "", "     101", "       1", "-1.25+5", ""}) +
+      card({"", "     102", "       1", "    1.-3"}) +
+      card({"DMIG", "K", "102", "1", "", "102", "1", "2.5+5"});
   const DmigMatrix k = read_dmig(write_file("touching.pch", text), "K");
   REQUIRE(k.matrix.rows() == 2);
   CHECK(k.matrix.coeff(0, 0) == -125000.0);
@@ -133,6 +134,15 @@ TEST_CASE("bad DMIG files name the file and the line") {
               kHeader6 + card({"DMIG", "K", "1", "1", "", "2", "1", "1.0"}) +
                   card({"DMIG", "K", "2", "1", "", "1", "1", "1.0"}),
               3, "gives both");
+  {
+    std::string cut = kHeader6 + card({"DMIG", "K", "1", "1", "", "1", "1", "12.5"});
+    cut.pop_back();  // no line end after the value: "12.5" might have been "12.5+3"
+    check_error("t1.pch", cut, 2, "looks truncated");
+  }
+  check_error("k2.pch",
+              kHeader6 + card({"DMIG", "K", "1", "1", "", "1", "1", "1.0", "", "+C1"}) +
+                  card({"DMIG", "K", "2", "1", "", "2", "1", "1.0"}),
+              2, "field 10 '+C1' announces a continuation card, but none follows");
   check_error("k1.pch", "+C1     1       1\n" + kHeader6, 1, "continuation card");
   check_error("f1.pch", "DMIG,K,0,6,2,0,,,2,,,,\n", 1, "free-field card has 13 fields");
 }

@@ -35,11 +35,12 @@ TEST_CASE("the DOF CSV gives labels and partitions in row order") {
 }
 
 TEST_CASE("rows may come in any order; blades, NASTRAN components, blanks") {
-  const auto path = write_file("any_order.csv", " Index , Node , Component , Partition \r\n"
-                                                "3, tip, 2, blade_2\n"
-                                                "\n"
-                                                "1,disk,X,rotor\n"
-                                                "2,q4,q,\n");
+  const auto path = write_file("any_order.csv",
+                               " Index , Node , Component , Partition \r\n"
+                               "3, tip, 2, blade_2\n"
+                               "\n"
+                               "1,disk,X,rotor\n"
+                               "2,q4,q,\n");
   const DofMap dofs = read_dof_csv(path);
   REQUIRE(dofs.size() == 3);
   CHECK(dofs.label(0) == "disk.x");
@@ -63,4 +64,5 @@ TEST_CASE("bad DOF CSV files name the file and the line") {
   check_error("g.csv", kHeader + "1,disk,,rotor\n", 2, "q<number>");
   check_error("n.csv", kHeader + "1,,x,rotor\n", 2, "node is empty");
   check_error("o.csv", kHeader, 1, "no DOF rows");
+  check_error("t.csv", kHeader + "1,a,x,rotor\n2,a,y,", 3, "looks truncated");
 }

@@ -13,9 +13,9 @@ namespace {
 // The 4-DOF reference stiffness of tests/model/data (dense, for comparisons).
 Eigen::MatrixXd reference_stiffness() {
   Eigen::MatrixXd k(4, 4);
-  k << 4000, -1000, 0, 0,  //
+  k << 4000, -1000, 0, 0,            //
       -1000, 350000, 12.5, -125000,  //
-      0, 12.5, 275000, 0.001,  //
+      0, 12.5, 275000, 0.001,        //
       0, -125000, 0.001, 125000.5;
   return k;
 }
@@ -65,7 +65,8 @@ TEST_CASE("symmetric arrays, integer fields, rectangular general matrices") {
   expected << 1, 2, 3, 2, 4, 5, 3, 5, 6;
   CHECK(Eigen::MatrixXd(a) == expected);
   auto b = read_matrix_market(write_file(
-      "int.mtx", "%%matrixmarket MATRIX Coordinate INTEGER general\r\n2 3 2\r\n1 3 -7\r\n2 1 4\r\n"));
+      "int.mtx",
+      "%%matrixmarket MATRIX Coordinate INTEGER general\r\n2 3 2\r\n1 3 -7\r\n2 1 4\r\n"));
   CHECK(b.rows() == 2);
   CHECK(b.cols() == 3);
   CHECK(b.coeff(0, 2) == -7.0);
@@ -75,21 +76,23 @@ TEST_CASE("symmetric arrays, integer fields, rectangular general matrices") {
 }
 
 TEST_CASE("a bad banner is an error on line 1") {
-  check_error(error_reading("b1.mtx", "%MatrixMarket matrix coordinate real general\n1 1 1\n1 1 1\n"),
-              "b1.mtx", 1, "expected the banner");
+  check_error(
+      error_reading("b1.mtx", "%MatrixMarket matrix coordinate real general\n1 1 1\n1 1 1\n"),
+      "b1.mtx", 1, "expected the banner");
   check_error(error_reading("b2.mtx", "%%MatrixMarket matrix coordinate complex general\n"),
               "b2.mtx", 1, "expected 'real' or 'integer'");
   check_error(error_reading("b3.mtx", "%%MatrixMarket matrix coordinate real hermitian\n"),
               "b3.mtx", 1, "expected 'general' or 'symmetric'");
-  check_error(error_reading("b4.mtx", "%%MatrixMarket matrix sparse real general\n"), "b4.mtx",
-              1, "expected 'coordinate' or 'array'");
+  check_error(error_reading("b4.mtx", "%%MatrixMarket matrix sparse real general\n"), "b4.mtx", 1,
+              "expected 'coordinate' or 'array'");
   check_error(error_reading("b5.mtx", ""), "b5.mtx", 1, "empty");
 }
 
 TEST_CASE("a wrong size line is an error on its line") {
   check_error(error_reading("s1.mtx", kCoord + "% c\n3 3\n"), "s1.mtx", 3,
               "expected 'rows columns entries'");
-  check_error(error_reading("s2.mtx", kCoord + "3 x 1\n"), "s2.mtx", 2, "expected a positive integer");
+  check_error(error_reading("s2.mtx", kCoord + "3 x 1\n"), "s2.mtx", 2,
+              "expected a positive integer");
   check_error(error_reading("s3.mtx", kCoord + "0 3 1\n"), "s3.mtx", 2, "must be 1..");
   check_error(error_reading("s4.mtx", kCoord + "2 2 5\n"), "s4.mtx", 2, "more than rows x columns");
   check_error(error_reading("s5.mtx", kSym + "2 3 1\n"), "s5.mtx", 2, "must be square");
@@ -113,8 +116,9 @@ TEST_CASE("too few and too many entries are errors") {
               "more entries than the 1 declared");
   check_error(error_reading("n3.mtx", "%%MatrixMarket matrix array real general\n2 1\n1\n"),
               "n3.mtx", 3, "ends after 1 of the 2");
-  check_error(error_reading("n4.mtx", "%%MatrixMarket matrix array real symmetric\n2 2\n1\n2\n3\n4\n"),
-              "n4.mtx", 6, "more entries than the 3 declared");
+  check_error(
+      error_reading("n4.mtx", "%%MatrixMarket matrix array real symmetric\n2 2\n1\n2\n3\n4\n"),
+      "n4.mtx", 6, "more entries than the 3 declared");
   check_error(error_reading("n5.mtx", kCoord + "2 2 1\n1 1\n"), "n5.mtx", 3,
               "expected 'row column value'");
 }
@@ -127,8 +131,9 @@ TEST_CASE("a non-number and non-finite values are errors") {
   check_error(error_reading("v3.mtx", kCoord + "2 2 1\n1 1 -inf\n"), "v3.mtx", 3, "must be finite");
   check_error(error_reading("v4.mtx", kCoord + "2 2 1\n1 1 1e999\n"), "v4.mtx", 3,
               "expected a real number");
-  check_error(error_reading("v5.mtx", "%%MatrixMarket matrix coordinate integer general\n1 1 1\n1 1 2.5\n"),
-              "v5.mtx", 3, "expected an integer");
+  check_error(
+      error_reading("v5.mtx", "%%MatrixMarket matrix coordinate integer general\n1 1 1\n1 1 2.5\n"),
+      "v5.mtx", 3, "expected an integer");
 }
 
 TEST_CASE("an upper-triangle entry in a symmetric file is an error") {
@@ -140,6 +145,13 @@ TEST_CASE("a duplicate entry is an error naming both lines") {
   const auto message = error_reading("d1.mtx", kCoord + "2 2 3\n1 2 1\n2 2 1\n1 2 3\n");
   check_error(message, "d1.mtx", 5, "entry (1, 2) appears twice");
   CHECK(contains(message, "first on line 3"));
+}
+
+TEST_CASE("a last line without a line end (a truncated file) is an error") {
+  check_error(error_reading("t1.mtx", kCoord + "2 2 1\n1 1 12500"), "t1.mtx", 3, "looks truncated");
+  // A final comment or blank line without a line end is harmless.
+  const auto path = write_file("t2.mtx", kCoord + "2 2 1\n1 1 12500\n% end");
+  CHECK(read_matrix_market(path).coeff(0, 0) == 12500.0);
 }
 
 TEST_CASE("a missing file is an error naming it") {

@@ -1,11 +1,10 @@
-#include "rub/model/modal.hpp"
-
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <numbers>
 
 #include "model_test_support.hpp"
+#include "rub/model/modal.hpp"
 
 using namespace rub;
 using rub::test::spring_chain;

@@ -12,9 +12,9 @@ namespace {
 
 Eigen::MatrixXd reference_stiffness() {
   Eigen::MatrixXd k(4, 4);
-  k << 4000, -1000, 0, 0,  //
+  k << 4000, -1000, 0, 0,            //
       -1000, 350000, 12.5, -125000,  //
-      0, 12.5, 275000, 0.001,  //
+      0, 12.5, 275000, 0.001,        //
       0, -125000, 0.001, 125000.5;
   return k;
 }
@@ -80,29 +80,32 @@ TEST_CASE("bad OUTPUT4 files name the file and the line") {
   check_error("h3.op4", "       2       2       6       2K       1P,3X23.16\n", 1,
               "expected a Fortran format");
   check_error("h4.op4", "       0       2       6       2K       1P,3E23.16\n", 1, "NCOL = 0");
-  check_error("t1.op4", kHeader + "       1       1       2\n 1.0E+00\n", 3,
-              "value 2 of the line");
-  check_error("t2.op4", kHeader + "       1       1       2\n", 2, "the file ends inside matrix 'K'");
-  check_error("r1.op4", kHeader + "       1       2       2\n" + v23({"1.0E+00", "2.0E+00"}) + kEnd, 2,
-              "rows 2..3 of column 1 out of range 1..2");
+  check_error("t1.op4", kHeader + "       1       1       2\n 1.0E+00\n", 3, "value 2 of the line");
+  check_error("t2.op4", kHeader + "       1       1       2\n", 2,
+              "the file ends inside matrix 'K'");
+  check_error("r1.op4", kHeader + "       1       2       2\n" + v23({"1.0E+00", "2.0E+00"}) + kEnd,
+              2, "rows 2..3 of column 1 out of range 1..2");
   check_error("c1.op4", kHeader + "       4       1       1\n 1.0E+00\n" + kEnd, 2, "ICOL = 4");
   check_error("c2.op4",
-              kHeader + "       2       1       1\n 1.0E+00\n" + "       1       1       1\n 1.0E+00\n" + kEnd,
+              kHeader + "       2       1       1\n 1.0E+00\n" +
+                  "       1       1       1\n 1.0E+00\n" + kEnd,
               4, "columns must increase");
   check_error("v1.op4", kHeader + "       1       1       1\n 1.0E+0x\n" + kEnd, 3,
               "expected a real number");
   check_error("v2.op4", kHeader + "       1       1       1\n                    nan\n" + kEnd, 3,
               "expected a real number");
-  check_error("v3.op4", kHeader + "       1       1       1\n" + v23({"1.0E+00", "2.0E+00"}) + kEnd, 3,
-              "more than the 1 values");
+  check_error("v3.op4", kHeader + "       1       1       1\n" + v23({"1.0E+00", "2.0E+00"}) + kEnd,
+              3, "more than the 1 values");
   check_error("s1.op4", kHeader + "       1       0       3\n      131073\n 1.0E+00\n" + kEnd, 3,
               "expected a positive multiple of 2");
-  check_error("s2.op4",
-              kHeader + "       1       0       6\n      196609\n 1.0E+00\n      196609\n 1.0E+00\n" + kEnd,
-              5, "overlap");
+  check_error(
+      "s2.op4",
+      kHeader + "       1       0       6\n      196609\n 1.0E+00\n      196609\n 1.0E+00\n" + kEnd,
+      5, "overlap");
   {
     const auto p = write_file("n1.op4", kHeader + kEnd);
-    CHECK(contains(input_error_of([&] { read_op4(p, "X"); }), "no OUTPUT4 matrix named 'X' (the file has: K)"));
+    CHECK(contains(input_error_of([&] { read_op4(p, "X"); }),
+                   "no OUTPUT4 matrix named 'X' (the file has: K)"));
   }
   const auto binary = write_file("b.op4", std::string("\x18\0\0\0\x02\0\0\0", 8));
   CHECK(contains(input_error_of([&] { read_op4(binary); }), "binary OUTPUT4"));

@@ -1,9 +1,9 @@
 // The number parsing shared by the readers (libs/model/src/text_input.hpp).
-#include "../../libs/model/src/text_input.hpp"
-
 #include <doctest/doctest.h>
 
 #include <cmath>
+
+#include "../../libs/model/src/text_input.hpp"
 
 using namespace rub::detail;
 

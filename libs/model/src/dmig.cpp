@@ -38,7 +38,8 @@ std::string expand_tabs(std::string_view line) {
   std::string out;
   for (char c : line) {
     if (c == '\t') {
-      do out += ' '; while (out.size() % 8 != 0);
+      do out += ' ';
+      while (out.size() % 8 != 0);
     } else {
       out += c;
     }
@@ -52,8 +53,18 @@ std::string upper(std::string_view text) {
   return out;
 }
 
+// A continuation announced in field 10 (`marker` on line `line`) that never came.
+[[noreturn]] void fail_missing_continuation(const std::string& file, long line,
+                                            const std::string& marker) {
+  throw input_error(file, line,
+                    "field 10 " + quote_token(marker) +
+                        " announces a continuation card, but none follows (truncated file?)");
+}
+
 std::vector<Card> parse_cards(const std::string& file, const std::vector<std::string>& lines) {
   std::vector<Card> cards;
+  std::string pending;  // field 10 of the last physical card, when not blank
+  long pending_line = 0;
   for (size_t i = 0; i < lines.size(); ++i) {
     const long line = static_cast<long>(i) + 1;
     const std::string text = expand_tabs(lines[i]);
@@ -66,15 +77,17 @@ std::vector<Card> parse_cards(const std::string& file, const std::vector<std::st
       free_tokens = detail::split_char(text, ',');
       first = std::string(detail::trim(free_tokens[0]));
     } else {
-      first = std::string(detail::trim(std::string_view(text).substr(0, std::min<size_t>(8, text.size()))));
+      first = std::string(
+          detail::trim(std::string_view(text).substr(0, std::min<size_t>(8, text.size()))));
     }
     const bool continuation = first.empty() || first.front() == '+' || first.front() == '*';
     const bool large = !first.empty() && (first.front() == '*' || first.back() == '*');
     const size_t count = large ? 4 : 8;
     if (free_field) {
       if (free_tokens.size() > count + 2)
-        throw input_error(file, line, "free-field card has " + std::to_string(free_tokens.size()) +
-                                          " fields: expected at most " + std::to_string(count + 2));
+        throw input_error(file, line,
+                          "free-field card has " + std::to_string(free_tokens.size()) +
+                              " fields: expected at most " + std::to_string(count + 2));
       for (size_t k = 1; k <= count; ++k)
         data.push_back(k < free_tokens.size() ? detail::trim(free_tokens[k]) : std::string_view());
     } else {
@@ -86,10 +99,21 @@ std::vector<Card> parse_cards(const std::string& file, const std::vector<std::st
                                            : std::string_view());
       }
     }
+    std::string marker;
+    if (free_field)
+      marker = free_tokens.size() > count + 1 ? std::string(detail::trim(free_tokens[count + 1]))
+                                              : std::string();
+    else
+      marker = text.size() > 72 ? std::string(detail::trim(std::string_view(text).substr(72, 8)))
+                                : std::string();
+    if (!continuation && !pending.empty()) fail_missing_continuation(file, pending_line, pending);
+    pending = marker;
+    pending_line = line;
     if (continuation) {
       if (cards.empty())
-        throw input_error(file, line, "continuation card " + quote_token(first) +
-                                          " with no bulk-data card before it");
+        throw input_error(
+            file, line,
+            "continuation card " + quote_token(first) + " with no bulk-data card before it");
     } else {
       std::string name = upper(first);
       if (name.back() == '*') name.pop_back();
@@ -97,6 +121,7 @@ std::vector<Card> parse_cards(const std::string& file, const std::vector<std::st
     }
     for (auto d : data) cards.back().fields.push_back({std::string(d), line});
   }
+  if (!pending.empty()) fail_missing_continuation(file, pending_line, pending);
   return cards;
 }
 
@@ -126,9 +151,9 @@ class DmigParser {
       if (!detail::iequals(card.fields[0].text, name_)) continue;
       if (field(card, 1).text == "0") {
         if (header)
-          throw input_error(file_, card.line, "a second header card for DMIG " + name_ +
-                                                  " (the first is on line " +
-                                                  std::to_string(header->line) + ")");
+          throw input_error(file_, card.line,
+                            "a second header card for DMIG " + name_ + " (the first is on line " +
+                                std::to_string(header->line) + ")");
         header = &card;
       } else {
         columns.push_back(&card);
@@ -163,9 +188,9 @@ class DmigParser {
     const Field& f = field(card, k);
     const auto v = detail::parse_integer(f.text);
     if (!v)
-      throw input_error(file_, line_of(card, f),
-                        "DMIG " + name_ + ": " + what + " " + quote_token(f.text) +
-                            ": expected an integer");
+      throw input_error(
+          file_, line_of(card, f),
+          "DMIG " + name_ + ": " + what + " " + quote_token(f.text) + ": expected an integer");
     return *v;
   }
 
@@ -215,8 +240,8 @@ class DmigParser {
       const Key row = key(card, k, "GI (row grid)", "CI (row component)");
       if (a.text.empty())
         throw input_error(file_, line_of(card, g),
-                          "DMIG " + name_ + ": the entry of row " + std::to_string(row.grid) +
-                              "/" + std::to_string(row.component) + " has no value A");
+                          "DMIG " + name_ + ": the entry of row " + std::to_string(row.grid) + "/" +
+                              std::to_string(row.component) + " has no value A");
       const auto value = detail::parse_nastran_real(a.text);
       if (!value)
         throw input_error(file_, line_of(card, a),
@@ -261,18 +286,18 @@ class DmigParser {
     for (const Entry& e : entries_) {
       const auto [it, inserted] = seen.emplace(std::make_pair(e.row, e.col), e.line);
       if (!inserted)
-        throw input_error(file_, e.line, "DMIG " + name_ + ": entry (row " + describe(e.row) +
-                                             ", column " + describe(e.col) +
-                                             ") given twice (first on line " +
-                                             std::to_string(it->second) + ")");
+        throw input_error(file_, e.line,
+                          "DMIG " + name_ + ": entry (row " + describe(e.row) + ", column " +
+                              describe(e.col) + ") given twice (first on line " +
+                              std::to_string(it->second) + ")");
       if (ifo_ == 6 && e.row != e.col) {
         const auto mirror = seen.find(std::make_pair(e.col, e.row));
         if (mirror != seen.end())
-          throw input_error(file_, e.line, "DMIG " + name_ + " is symmetric (IFO 6) but gives both (" +
-                                               describe(e.row) + ", " + describe(e.col) +
-                                               ") and its mirror (line " +
-                                               std::to_string(mirror->second) +
-                                               "): expected one triangle only");
+          throw input_error(file_, e.line,
+                            "DMIG " + name_ + " is symmetric (IFO 6) but gives both (" +
+                                describe(e.row) + ", " + describe(e.col) +
+                                ") and its mirror (line " + std::to_string(mirror->second) +
+                                "): expected one triangle only");
       }
     }
     std::vector<Eigen::Triplet<double>> triplets;
@@ -305,7 +330,11 @@ DmigMatrix read_dmig(const std::filesystem::path& path, const std::string& name)
   const std::string file = path.string();
   if (detail::trim(name).empty())
     throw InputError(file + ": a DMIG file needs the name of the matrix to read");
-  const std::vector<Card> cards = parse_cards(file, detail::read_lines(path));
+  bool unterminated = false;
+  const std::vector<std::string> lines = detail::read_lines(path, &unterminated);
+  if (unterminated && !detail::trim(lines.back()).empty() && lines.back().front() != '$')
+    detail::fail_unterminated(file, lines.size());
+  const std::vector<Card> cards = parse_cards(file, lines);
   return DmigParser(file, std::string(detail::trim(name))).parse(cards);
 }
 

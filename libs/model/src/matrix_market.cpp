@@ -37,9 +37,11 @@ bool is_skippable(std::string_view line) {
 class MatrixMarketReader {
  public:
   explicit MatrixMarketReader(const std::filesystem::path& path)
-      : file_(path.string()), lines_(detail::read_lines(path)) {}
+      : file_(path.string()), lines_(detail::read_lines(path, &unterminated_)) {}
 
   SparseMatrix read() {
+    if (unterminated_ && !is_skippable(lines_.back()))
+      detail::fail_unterminated(file_, lines_.size());
     read_banner();
     read_size();
     std::vector<Entry> entries = coordinate_ ? read_coordinate() : read_array();
@@ -92,7 +94,8 @@ class MatrixMarketReader {
 
   long long size_value(std::string_view token, long line, const char* what) const {
     const auto v = detail::parse_integer(token);
-    if (!v) fail(line, std::string(what) + " " + quote_token(token) + ": expected a positive integer");
+    if (!v)
+      fail(line, std::string(what) + " " + quote_token(token) + ": expected a positive integer");
     if (*v < 1 || *v > kMaxDimension)
       fail(line, std::string(what) + " = " + std::to_string(*v) + ": must be 1.." +
                      std::to_string(kMaxDimension));
@@ -107,8 +110,8 @@ class MatrixMarketReader {
     const long line = line_number(cursor_);
     const auto tokens = detail::split_whitespace(lines_[cursor_]);
     if (tokens.size() != (coordinate_ ? 3u : 2u))
-      fail(line, "size line has " + std::to_string(tokens.size()) + " numbers: expected " +
-                     expected);
+      fail(line,
+           "size line has " + std::to_string(tokens.size()) + " numbers: expected " + expected);
     rows_ = size_value(tokens[0], line, "rows");
     cols_ = size_value(tokens[1], line, "columns");
     if (coordinate_) {
@@ -116,13 +119,13 @@ class MatrixMarketReader {
       if (!nnz || *nnz < 0)
         fail(line, "entries " + quote_token(tokens[2]) + ": expected an integer >= 0");
       if (*nnz > rows_ * cols_)
-        fail(line, "entries = " + std::to_string(*nnz) + ": more than rows x columns = " +
-                       std::to_string(rows_ * cols_));
+        fail(line, "entries = " + std::to_string(*nnz) +
+                       ": more than rows x columns = " + std::to_string(rows_ * cols_));
       declared_ = *nnz;
     }
     if (symmetric_ && rows_ != cols_)
-      fail(line, "a symmetric matrix must be square, the size line gives " +
-                     std::to_string(rows_) + " x " + std::to_string(cols_));
+      fail(line, "a symmetric matrix must be square, the size line gives " + std::to_string(rows_) +
+                     " x " + std::to_string(cols_));
     if (!coordinate_) {
       declared_ = symmetric_ ? rows_ * (rows_ + 1) / 2 : rows_ * cols_;
       if (declared_ > kMaxArrayValues)
@@ -145,8 +148,7 @@ class MatrixMarketReader {
   }
 
   [[noreturn]] void too_many(long line) const {
-    fail(line, "more entries than the " + std::to_string(declared_) +
-                   " declared on the size line");
+    fail(line, "more entries than the " + std::to_string(declared_) + " declared on the size line");
   }
   [[noreturn]] void too_few(long long found) const {
     fail(end_line(), "the file ends after " + std::to_string(found) + " of the " +
@@ -161,24 +163,23 @@ class MatrixMarketReader {
       if (static_cast<long long>(entries.size()) == declared_) too_many(line);
       const auto tokens = detail::split_whitespace(lines_[i]);
       if (tokens.size() != 3)
-        fail(line, "entry has " + std::to_string(tokens.size()) +
-                       " fields: expected 'row column value'");
+        fail(line,
+             "entry has " + std::to_string(tokens.size()) + " fields: expected 'row column value'");
       const auto r = detail::parse_integer(tokens[0]);
       const auto c = detail::parse_integer(tokens[1]);
       if (!r) fail(line, "row " + quote_token(tokens[0]) + ": expected an integer");
       if (!c) fail(line, "column " + quote_token(tokens[1]) + ": expected an integer");
       if (*r < 1 || *r > rows_)
-        fail(line, "row index " + std::to_string(*r) + " out of range 1.." +
-                       std::to_string(rows_));
+        fail(line, "row index " + std::to_string(*r) + " out of range 1.." + std::to_string(rows_));
       if (*c < 1 || *c > cols_)
-        fail(line, "column index " + std::to_string(*c) + " out of range 1.." +
-                       std::to_string(cols_));
+        fail(line,
+             "column index " + std::to_string(*c) + " out of range 1.." + std::to_string(cols_));
       if (symmetric_ && *r < *c)
         fail(line, "entry (" + std::to_string(*r) + ", " + std::to_string(*c) +
                        ") is above the diagonal: a symmetric file stores the lower triangle "
                        "(row >= column)");
-      entries.push_back({static_cast<Index>(*r - 1), static_cast<Index>(*c - 1),
-                         value(tokens[2], line), line});
+      entries.push_back(
+          {static_cast<Index>(*r - 1), static_cast<Index>(*c - 1), value(tokens[2], line), line});
     }
     if (static_cast<long long>(entries.size()) < declared_)
       too_few(static_cast<long long>(entries.size()));
@@ -216,10 +217,8 @@ class MatrixMarketReader {
     });
     for (size_t k = 1; k < entries.size(); ++k)
       if (entries[k].row == entries[k - 1].row && entries[k].col == entries[k - 1].col) {
-        const Entry& later =
-            entries[k].line > entries[k - 1].line ? entries[k] : entries[k - 1];
-        const Entry& first =
-            entries[k].line > entries[k - 1].line ? entries[k - 1] : entries[k];
+        const Entry& later = entries[k].line > entries[k - 1].line ? entries[k] : entries[k - 1];
+        const Entry& first = entries[k].line > entries[k - 1].line ? entries[k - 1] : entries[k];
         fail(later.line, "entry (" + std::to_string(later.row + 1) + ", " +
                              std::to_string(later.col + 1) + ") appears twice (first on line " +
                              std::to_string(first.line) + ")");
@@ -238,6 +237,7 @@ class MatrixMarketReader {
   }
 
   std::string file_;
+  bool unterminated_ = false;
   std::vector<std::string> lines_;
   bool coordinate_ = true;
   bool integer_ = false;

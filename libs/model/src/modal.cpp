@@ -3,10 +3,10 @@
 // Spectra's shift-invert Lanczos with a sparse LDLT of K - sigma M.
 #include "rub/model/modal.hpp"
 
-#include <Eigen/SparseCholesky>
-#include <Spectra/SymGEigsShiftSolver.h>
 #include <Spectra/MatOp/SparseSymMatProd.h>
+#include <Spectra/SymGEigsShiftSolver.h>
 
+#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -134,8 +134,10 @@ Modes sparse_modes(const SparseMatrix& mass, const SparseMatrix& stiffness, Inde
   solver.init();
   solver.compute(Spectra::SortRule::LargestMagn, 1000, 1e-12);
   if (solver.info() != Spectra::CompInfo::Successful)
-    throw std::runtime_error("modal analysis: the shift-invert Lanczos iteration did not "
-                             "converge for " + std::to_string(count) + " modes");
+    throw std::runtime_error(
+        "modal analysis: the shift-invert Lanczos iteration did not "
+        "converge for " +
+        std::to_string(count) + " modes");
   Eigen::MatrixXd vectors = solver.eigenvectors();
   // Rayleigh quotients: exact to the square of the vectors' error.
   Eigen::VectorXd lambda(vectors.cols());

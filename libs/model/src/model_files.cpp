@@ -31,8 +31,7 @@ struct MatrixRead {
   std::optional<DofMap> dofs;
 };
 
-MatrixRead read_one(const char* what, const std::filesystem::path& path,
-                    const std::string& name) {
+MatrixRead read_one(const char* what, const std::filesystem::path& path, const std::string& name) {
   MatrixRead out;
   out.what = std::string(what) + " (" + path.string() + ")";
   if (format_of(path) == Format::pch) {
@@ -76,8 +75,8 @@ SparseMatrix place(const MatrixRead& r, const DofMap& target, const std::string&
   if (!r.dofs) {
     if (r.matrix.rows() != n || r.matrix.cols() != n)
       throw InputError(r.what + ": a " + std::to_string(r.matrix.rows()) + " x " +
-                       std::to_string(r.matrix.cols()) + " matrix, but the DOF map " +
-                       target_name + " has " + std::to_string(n) + " rows");
+                       std::to_string(r.matrix.cols()) + " matrix, but the DOF map " + target_name +
+                       " has " + std::to_string(n) + " rows");
     return r.matrix;
   }
   std::vector<Index> to(static_cast<size_t>(r.dofs->size()));
@@ -104,8 +103,10 @@ SparseMatrix place(const MatrixRead& r, const DofMap& target, const std::string&
 
 SparseMatrix read_matrix_file(const std::filesystem::path& path, const std::string& name) {
   switch (format_of(path)) {
-    case Format::mtx: return read_matrix_market(path);
-    case Format::op4: return read_op4(path, name);
+    case Format::mtx:
+      return read_matrix_market(path);
+    case Format::op4:
+      return read_op4(path, name);
     case Format::pch:
       if (detail::trim(name).empty())
         throw InputError(path.string() + ": a DMIG file needs the name of the matrix to read");
@@ -115,15 +116,15 @@ SparseMatrix read_matrix_file(const std::filesystem::path& path, const std::stri
 }
 
 LinearModel read_model(const ModelFiles& files) {
-  if (files.mass.empty()) throw InputError((files.source.empty() ? "model" : files.source) +
-                                           ": the mass matrix file is not given");
+  if (files.mass.empty())
+    throw InputError((files.source.empty() ? "model" : files.source) +
+                     ": the mass matrix file is not given");
   if (files.stiffness.empty())
     throw InputError((files.source.empty() ? "model" : files.source) +
                      ": the stiffness matrix file is not given");
-  const std::string source = files.source.empty()
-                                 ? "model (" + files.mass.string() + ", " +
-                                       files.stiffness.string() + ")"
-                                 : files.source;
+  const std::string source =
+      files.source.empty() ? "model (" + files.mass.string() + ", " + files.stiffness.string() + ")"
+                           : files.source;
   std::vector<MatrixRead> reads;
   reads.push_back(read_one("mass", files.mass, files.mass_name));
   reads.push_back(read_one("stiffness", files.stiffness, files.stiffness_name));
@@ -153,13 +154,16 @@ LinearModel read_model(const ModelFiles& files) {
       for (Index i = 0; i < dofs.size(); ++i)
         if (dofs.label(i) != cards.label(i))
           throw InputError(files.dofs.string() + ": row " + std::to_string(i + 1) + " is DOF '" +
-                           dofs.label(i) + "' but the DMIG cards, ordered by grid and "
-                           "component, give '" + cards.label(i) + "' there");
+                           dofs.label(i) +
+                           "' but the DMIG cards, ordered by grid and "
+                           "component, give '" +
+                           cards.label(i) + "' there");
     }
   } else if (needs_csv) {
     for (const auto& r : reads)
       if (!r.dofs)
-        throw InputError(r.what + ": a .mtx or .op4 matrix needs a DOF-map CSV (dofs = "
+        throw InputError(r.what +
+                         ": a .mtx or .op4 matrix needs a DOF-map CSV (dofs = "
                          "\"dofs.csv\", header index,node,component,partition)");
   } else {
     dofs = union_of_dmig(dmig, source);

@@ -66,9 +66,9 @@ class Op4AsciiReader {
     const std::string_view token = column(line, start, 8);
     const auto v = detail::parse_integer(token);
     if (!v)
-      fail(line_number(), std::string(what) + " " + quote_token(token) +
-                              " (columns " + std::to_string(start + 1) + "-" +
-                              std::to_string(start + 8) + "): expected an integer");
+      fail(line_number(), std::string(what) + " " + quote_token(token) + " (columns " +
+                              std::to_string(start + 1) + "-" + std::to_string(start + 8) +
+                              "): expected an integer");
     return *v;
   }
 
@@ -80,8 +80,8 @@ class Op4AsciiReader {
     type_ = integer_at(line, 24, "TYPE");
     name_ = std::string(column(line, 32, 8));
     if (ncol_ < 1 || ncol_ > kMaxDimension)
-      fail(line_number(), "NCOL = " + std::to_string(ncol_) + ": must be 1.." +
-                              std::to_string(kMaxDimension));
+      fail(line_number(),
+           "NCOL = " + std::to_string(ncol_) + ": must be 1.." + std::to_string(kMaxDimension));
     bigmat_ = nrow_ < 0 || nrow_ >= kBigmatRows;
     nrow_ = std::abs(nrow_);
     if (nrow_ < 1 || nrow_ > kMaxDimension)
@@ -136,8 +136,8 @@ class Op4AsciiReader {
         values->push_back(*v);
       }
       if (column(line, on_line * width_, std::string::npos).size() > 0)
-        fail(line_number(), "more than the " + std::to_string(on_line) +
-                                " values expected on this line");
+        fail(line_number(),
+             "more than the " + std::to_string(on_line) + " values expected on this line");
     }
   }
 
@@ -256,8 +256,9 @@ bool looks_binary(const std::string& bytes) {
 SparseMatrix read_op4(const std::filesystem::path& path, const std::string& name) {
   const std::string file = path.string();
   if (looks_binary(detail::read_bytes(path)))
-    throw InputError(file + ": a binary OUTPUT4 file: only the ASCII form is supported; write "
-                            "it with OUTPUT4 ... FORMATTED (or convert it)");
+    throw InputError(file +
+                     ": a binary OUTPUT4 file: only the ASCII form is supported; write "
+                     "it with OUTPUT4 ... FORMATTED (or convert it)");
   std::vector<Op4Matrix> matrices = Op4AsciiReader(file, detail::read_lines(path)).read_all();
   const std::string wanted(detail::trim(name));
   if (wanted.empty()) return std::move(matrices.front().matrix);

@@ -24,7 +24,7 @@ std::string read_bytes(const std::filesystem::path& path) {
   return buffer.str();
 }
 
-std::vector<std::string> read_lines(const std::filesystem::path& path) {
+std::vector<std::string> read_lines(const std::filesystem::path& path, bool* unterminated) {
   if (std::filesystem::is_directory(path))
     throw InputError(path.string() + ": is a directory, expected a file");
   const std::string bytes = read_bytes(path);
@@ -38,7 +38,14 @@ std::vector<std::string> read_lines(const std::filesystem::path& path) {
     lines.emplace_back(bytes, start, stop - start);
     start = end + 1;
   }
+  if (unterminated) *unterminated = !bytes.empty() && bytes.back() != '\n';
   return lines;
+}
+
+void fail_unterminated(const std::string& file, size_t line_count) {
+  throw input_error(file, static_cast<long>(line_count),
+                    "the file ends inside this line (no line end): the file looks truncated; "
+                    "if the line is complete, end it with a newline");
 }
 
 std::string_view trim(std::string_view text) {

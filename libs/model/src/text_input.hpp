@@ -12,8 +12,12 @@
 namespace rub::detail {
 
 // The file's lines without their line ends ("\n" or "\r\n"); throws InputError
-// when the file cannot be opened or read.
-std::vector<std::string> read_lines(const std::filesystem::path& path);
+// when the file cannot be opened or read. *unterminated (may be null) is set
+// when the last line has no line end: a truncated file, if that line holds data.
+std::vector<std::string> read_lines(const std::filesystem::path& path,
+                                    bool* unterminated = nullptr);
+// Throws "file:N: the file ends inside this line ..." for an unterminated last line.
+[[noreturn]] void fail_unterminated(const std::string& file, size_t line_count);
 // The whole file as bytes; throws InputError when it cannot be read.
 std::string read_bytes(const std::filesystem::path& path);
 
