@@ -1,18 +1,436 @@
+// Marcher: state, step loop, commits and checkpoints. The pieces live in
+// scheme.*, linear_part.* (matrices, factorisation cache), condensed_newton.*
+// (the step's Newton solvers) and step_controller.* (step sizes).
+
 #include "rub/timedomain/marcher.hpp"
 
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "condensed_newton.hpp"
+#include "linear_part.hpp"
 #include "rub/model/error.hpp"
+#include "scheme.hpp"
+#include "step_controller.hpp"
 
 namespace rub {
 
-struct Marcher::Impl {};
+using detail::ElementSlot;
+using detail::SlotKind;
 
-void MarcherOptions::validate() const {}
-std::string MarcherSummary::brief() const { return status; }
+struct Marcher::Impl {
+  Impl(const LinearModel& m, std::vector<const Element*> elements, const SpeedSchedule& s,
+       MarcherOptions o)
+      : model(m),
+        schedule(s),
+        opt(std::move(o)),
+        coef(detail::SchemeCoefficients::from(opt.scheme, opt.rho_inf)),
+        slots(elements.size()),
+        cache(opt.cache_size),
+        controller(opt) {
+    for (size_t i = 0; i < elements.size(); ++i) {
+      RUB_DEMAND(elements[i] != nullptr, "null element given to the marcher");
+      slots[i].element = elements[i];
+    }
+    linear = std::make_unique<detail::LinearPart>(model, slots);
+    for (ElementSlot& e : slots) {
+      const Index m = e.size();
+      e.q.setZero(m);
+      e.v.setZero(m);
+      e.f.setZero(m);
+      e.f_committed.setZero(m);
+      e.dfdq.setZero(m, m);
+      e.dfdv.setZero(m, m);
+      e.jac.setZero(m, m);
+    }
+    solver = std::make_unique<detail::StepSolver>(*linear, slots);
+    mass_ldlt.compute(model.mass());
+    RUB_DEMAND(mass_ldlt.info() == Eigen::Success, "the mass matrix is not positive definite");
+    const Index n = model.size();
+    for (Eigen::VectorXd* x : {&q, &v, &a, &q_prev, &v_prev, &a_prev, &l_c, &f_c, &p_next,
+                               &err_vec, &e_trial})
+      x->setZero(n);
+    g_c.setZero(linear->nb());
+    set_state(0.0, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n));
+  }
 
-Marcher::Marcher(const LinearModel&, std::vector<const Element*>, const SpeedSchedule&,
-                 MarcherOptions) {
-  throw InputError("the time marcher is not available yet");
+  void reset_histories() {
+    for (ElementSlot& e : slots) {
+      e.committed = e.element->initial_history();
+      e.trial = e.committed ? e.committed->clone() : nullptr;
+    }
+  }
+
+  // Loads at step.to into p (global).
+  Status loads(const Step& step, Eigen::VectorXd& p, std::string* message) {
+    p.setZero();
+    for (ElementSlot& e : slots) {
+      if (e.kind != SlotKind::load) continue;
+      e.q.setZero();
+      e.v.setZero();
+      const Status st = e.element->evaluate(step, e.q, e.v, e.committed.get(), e.f, nullptr,
+                                            nullptr, e.trial.get());
+      if (st != Status::ok || !e.f.allFinite()) {
+        *message = e.element->describe() + (st == Status::fatal ? ": fatal" : ": retry");
+        return st == Status::fatal ? Status::fatal : Status::retry;
+      }
+      for (Index i = 0; i < e.size(); ++i) p[e.dofs[static_cast<size_t>(i)]] += e.f[i];
+    }
+    return Status::ok;
+  }
+
+  // F = loads + the element forces (slots' f) on their DOFs.
+  void element_forces(const Eigen::VectorXd& p, Eigen::VectorXd& f) const {
+    f = p;
+    for (const ElementSlot& e : slots)
+      if (e.kind == SlotKind::nonlinear || e.kind == SlotKind::speed_linear)
+        for (Index i = 0; i < e.size(); ++i) f[e.dofs[static_cast<size_t>(i)]] += e.f[i];
+  }
+
+  void set_state(double t0, const Eigen::VectorXd& q0, const Eigen::VectorXd& v0) {
+    const Index n = model.size();
+    RUB_DEMAND(q0.size() == n && v0.size() == n, "set_state: state size differs from the model");
+    t = t0;
+    instant = schedule.at(t0);
+    q = q0;
+    v = v0;
+    reset_histories();
+    err_vec.setZero(n);
+    steps = rejected = newton = factorizations = events = 0;
+    wall = 0.0;
+    init_status = Status::ok;
+    init_message.clear();
+    controller.reset(t0);
+    if (linear->needs_refresh(instant.omega, opt.omega_refresh)) refresh(instant.omega);
+    // Forces at the initial state (histories as initialised), then M a0 = F - L.
+    const Step step{instant, instant};
+    const auto& b = linear->b_dofs();
+    Eigen::VectorXd z(linear->nb()), vb(linear->nb());
+    for (Index i = 0; i < linear->nb(); ++i) {
+      z[i] = q[b[static_cast<size_t>(i)]];
+      vb[i] = v[b[static_cast<size_t>(i)]];
+    }
+    Status st = loads(step, p_next, &init_message);
+    if (st == Status::ok) st = solver->evaluate_b(step, z, vb, true, 0.0, g_c, &init_message);
+    if (st != Status::ok) {
+      init_status = st;
+      a.setZero();
+      return;
+    }
+    element_forces(p_next, f_c);
+    linear->constant_force(q, v, instant.omega, l_c);
+    a = mass_ldlt.solve(f_c - l_c);
+    for (ElementSlot& e : slots) {
+      e.f_committed = e.f;
+      e.active_committed = e.active;
+      e.peak_force = e.f.lpNorm<Eigen::Infinity>();
+    }
+    peak_q = q.lpNorm<Eigen::Infinity>();
+  }
+
+  void refresh(double omega) {
+    linear->set_reference(omega, slots);
+    cache.clear();
+  }
+
+  MarcherSummary summary(const std::string& status, const std::string& message) const {
+    MarcherSummary s;
+    s.status = status;
+    s.message = message;
+    s.steps = steps;
+    s.rejected_steps = rejected;
+    s.newton_iterations = newton;
+    s.factorizations = factorizations;
+    s.contact_events = events;
+    s.t_end = t;
+    s.wall_time_s = wall;
+    return s;
+  }
+
+  MarcherSummary advance_to(double t_end, const StepObserver& on_step,
+                            const std::atomic<bool>* stop);
+  void accept(const Step& step, double t_next, int new_events, bool quiet,
+              const Eigen::VectorXd& q1, const Eigen::VectorXd& v1, const Eigen::VectorXd& a1);
+
+  const LinearModel& model;
+  const SpeedSchedule& schedule;
+  MarcherOptions opt;
+  detail::SchemeCoefficients coef;
+  std::vector<ElementSlot> slots;
+  std::unique_ptr<detail::LinearPart> linear;
+  std::unique_ptr<detail::StepSolver> solver;
+  detail::FactorCache cache;
+  detail::StepController controller;
+  Eigen::SimplicialLDLT<SparseMatrix> mass_ldlt;
+
+  double t = 0.0;
+  Instant instant;
+  Eigen::VectorXd q, v, a, q_prev, v_prev, a_prev;
+  Eigen::VectorXd l_c, f_c, g_c, p_next;  // committed L_n, F_n, B-space g; loads at n+1
+  Eigen::VectorXd q1, v1, a1, err_vec, e_trial;  // err_vec: estimate of the last accepted step
+  double peak_q = 0.0;
+  long steps = 0, rejected = 0, newton = 0, factorizations = 0, events = 0;
+  double wall = 0.0;
+  Status init_status = Status::ok;
+  std::string init_message;
+};
+
+void Marcher::Impl::accept(const Step& step, double t_next, int new_events, bool quiet,
+                           const Eigen::VectorXd& qn, const Eigen::VectorXd& vn,
+                           const Eigen::VectorXd& an) {
+  q_prev.swap(q);
+  v_prev.swap(v);
+  a_prev.swap(a);
+  q = qn;
+  v = vn;
+  a = an;
+  for (ElementSlot& e : slots) {
+    if (e.kind == SlotKind::folded) continue;
+    if (e.committed && e.trial) std::swap(e.committed, e.trial);
+    if (e.kind == SlotKind::load) continue;
+    e.f_committed = e.f;
+    e.active_committed = e.active;
+    e.peak_force = std::max(e.peak_force, e.f.lpNorm<Eigen::Infinity>());
+  }
+  element_forces(p_next, f_c);
+  linear->constant_force(q, v, step.to.omega, l_c);
+  g_c = solver->g();
+  peak_q = std::max(peak_q, q.lpNorm<Eigen::Infinity>());
+  ++steps;
+  events += new_events;
+  controller.on_accept(t_next, quiet);
+  t = t_next;
+  instant = step.to;
 }
+
+MarcherSummary Marcher::Impl::advance_to(double t_end, const StepObserver& on_step,
+                                         const std::atomic<bool>* stop) {
+  const auto start = std::chrono::steady_clock::now();
+  auto finish = [&](const std::string& status, const std::string& message) {
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return summary(status, message);
+  };
+  if (init_status != Status::ok)
+    return finish("element failure", "at the initial state: " + init_message);
+  detail::StepInput in;
+  in.c = coef;
+  in.q = &q;
+  in.v = &v;
+  in.a = &a;
+  in.l_committed = &l_c;
+  in.f_committed = &f_c;
+  in.p = &p_next;
+  in.g_guess = &g_c;
+  in.tolerance = opt.newton_tolerance;
+  in.max_iterations = opt.max_newton_iterations;
+  const double ca_scale = coef.error;
+  while (t < t_end) {
+    double t_next = t_end;
+    const double h = controller.propose(t, t_end, &t_next);
+    const Step step{instant, schedule.at(t_next)};
+    if (linear->needs_refresh(step.to.omega, opt.omega_refresh)) refresh(step.to.omega);
+    in.h = h;
+    in.step = step;
+    in.q_ref = std::max(opt.displacement_scale, peak_q);
+    std::string message;
+    const Status load_status = loads(step, p_next, &message);
+    detail::StepResult r;
+    if (load_status == Status::fatal) return finish("element failure", message);
+    if (load_status == Status::retry) {
+      r.outcome = detail::StepOutcome::retry;
+    } else if (opt.condensed_newton) {
+      const detail::Factorization* s = cache.get(h, coef, *linear, opt.dense_limit, &factorizations);
+      if (s) {
+        r = solver->solve_condensed(in, *s);
+      } else {
+        r.outcome = detail::StepOutcome::no_convergence;
+        r.message = "singular effective matrix";
+      }
+    } else {
+      r = solver->solve_full(in, opt.dense_limit);
+    }
+    newton += r.iterations;
+    factorizations += r.factorizations;
+    if (r.outcome == detail::StepOutcome::fatal)
+      return finish("element failure", r.message + " at t = " + std::to_string(t));
+    if (r.outcome != detail::StepOutcome::converged) {
+      ++rejected;
+      if (!controller.on_failure())
+        return finish("step collapse", "at t = " + std::to_string(t) + " s: " + r.message +
+                                           " with the step at dt_min");
+      continue;
+    }
+    // The step end.
+    const Eigen::VectorXd& x = solver->x();
+    const double ca = 1.0 / (coef.beta * h * h);
+    const Eigen::VectorXd qa = q + h * v + (h * h * (0.5 - coef.beta)) * a;
+    a1 = ca * (x - qa);
+    v1 = v + h * ((1.0 - coef.gamma) * a + coef.gamma * a1);
+    int new_events = 0;
+    bool force_jump = false;
+    for (const ElementSlot& e : slots) {
+      if (e.kind != SlotKind::nonlinear || e.traits.smooth) continue;
+      if (e.active != e.active_committed) ++new_events;
+      if (opt.force_change > 0.0 && e.peak_force > 0.0 &&
+          (e.f - e.f_committed).lpNorm<Eigen::Infinity>() > opt.force_change * e.peak_force)
+        force_jump = true;
+    }
+    bool quiet = new_events == 0;
+    if (!opt.adaptive) e_trial = (ca_scale * h * h) * (a1 - a);
+    if (opt.adaptive) {
+      const double qref = std::max({opt.displacement_scale, peak_q, x.lpNorm<Eigen::Infinity>()});
+      double err = 0.0;
+      e_trial = (ca_scale * h * h) * (a1 - a);
+      for (Index i = 0; i < x.size(); ++i)
+        err = std::max(err, std::abs(e_trial[i]) /
+                                std::max(opt.tolerance * (std::abs(x[i]) + qref), 1e-300));
+      using Limit = detail::StepController::Limit;
+      bool ok = true;
+      Limit why = Limit::error;
+      if (!(err <= 1.0)) {
+        ok = false;
+      } else if (new_events > 0 && !controller.event_allowed(h)) {
+        ok = false;
+        why = Limit::contact_state;
+      } else if (force_jump && !controller.event_allowed(h)) {
+        ok = false;
+        why = Limit::force_change;
+      }
+      if (!ok) {
+        ++rejected;
+        if (!controller.on_rejection(why, std::isfinite(err) ? err : 1e30))
+          return finish("step collapse", "at t = " + std::to_string(t) +
+                                             " s the step fell below dt_min = " +
+                                             std::to_string(opt.dt_min));
+        continue;
+      }
+      quiet = quiet && !force_jump && err <= 1.0 / 16.0;
+    }
+    q1 = x;
+    err_vec.swap(e_trial);
+    const Instant from = instant;
+    accept(step, t_next, new_events, quiet, q1, v1, a1);
+    if (on_step) on_step(MarchPoint{from, &q_prev, &v_prev, &a_prev}, MarchPoint{instant, &q, &v, &a});
+    if (stop && stop->load()) return finish("interrupted", "stopped at t = " + std::to_string(t));
+  }
+  return finish("ok", "");
+}
+
+Marcher::Marcher(const LinearModel& model, std::vector<const Element*> elements,
+                 const SpeedSchedule& schedule, MarcherOptions options) {
+  options.validate();
+  impl_ = std::make_unique<Impl>(model, std::move(elements), schedule, std::move(options));
+}
+
 Marcher::~Marcher() = default;
+
+void Marcher::set_state(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+  impl_->set_state(t, q, v);
+}
+
+MarcherSummary Marcher::advance_to(double t_end, const StepObserver& on_step,
+                                   const std::atomic<bool>* stop) {
+  return impl_->advance_to(t_end, on_step, stop);
+}
+
+double Marcher::time() const { return impl_->t; }
+const Eigen::VectorXd& Marcher::error_estimate() const { return impl_->err_vec; }
+const Eigen::VectorXd& Marcher::q() const { return impl_->q; }
+const Eigen::VectorXd& Marcher::v() const { return impl_->v; }
+const Eigen::VectorXd& Marcher::a() const { return impl_->a; }
+
+const History* Marcher::history(size_t element) const {
+  RUB_DEMAND(element < impl_->slots.size(), "history: element index out of range");
+  return impl_->slots[element].committed.get();
+}
+
+namespace {
+constexpr double kCheckpointVersion = 1.0;
+void put(std::vector<double>& out, const Eigen::VectorXd& x) {
+  out.insert(out.end(), x.data(), x.data() + x.size());
+}
+}  // namespace
+
+std::vector<double> Marcher::save() const {
+  const Impl& m = *impl_;
+  std::vector<double> out;
+  out.push_back(kCheckpointVersion);
+  out.push_back(static_cast<double>(m.model.size()));
+  out.push_back(static_cast<double>(m.linear->nb()));
+  out.push_back(static_cast<double>(m.slots.size()));
+  out.insert(out.end(), {m.t, m.instant.t, m.instant.theta, m.instant.omega, m.instant.omega_dot});
+  for (const Eigen::VectorXd* x : {&m.q, &m.v, &m.a, &m.l_c, &m.f_c, &m.g_c}) put(out, *x);
+  out.insert(out.end(), {m.peak_q, m.linear->omega_ref(), static_cast<double>(m.steps),
+                         static_cast<double>(m.rejected), static_cast<double>(m.newton),
+                         static_cast<double>(m.factorizations), static_cast<double>(m.events),
+                         m.wall});
+  m.controller.save(&out);
+  std::vector<double> h;
+  for (const ElementSlot& e : m.slots) {
+    out.push_back(e.active_committed ? 1.0 : 0.0);
+    out.push_back(e.peak_force);
+    put(out, e.f_committed);
+    h.clear();
+    if (e.committed) e.committed->save(&h);
+    out.push_back(e.committed ? static_cast<double>(h.size()) : -1.0);
+    out.insert(out.end(), h.begin(), h.end());
+  }
+  return out;
+}
+
+void Marcher::restore(std::span<const double> s) {
+  Impl& m = *impl_;
+  size_t k = 0;
+  auto take = [&]() {
+    RUB_DEMAND(k < s.size(), "restore: the checkpoint is truncated");
+    return s[k++];
+  };
+  auto take_vec = [&](Eigen::VectorXd& x) {
+    for (Index i = 0; i < x.size(); ++i) x[i] = take();
+  };
+  RUB_DEMAND(take() == kCheckpointVersion, "restore: not a marcher checkpoint of this version");
+  RUB_DEMAND(take() == static_cast<double>(m.model.size()) &&
+                 take() == static_cast<double>(m.linear->nb()) &&
+                 take() == static_cast<double>(m.slots.size()),
+             "restore: the checkpoint is of another model or element set");
+  m.t = take();
+  m.instant.t = take();
+  m.instant.theta = take();
+  m.instant.omega = take();
+  m.instant.omega_dot = take();
+  for (Eigen::VectorXd* x : {&m.q, &m.v, &m.a, &m.l_c, &m.f_c, &m.g_c}) take_vec(*x);
+  m.peak_q = take();
+  const double omega_ref = take();
+  m.steps = static_cast<long>(take());
+  m.rejected = static_cast<long>(take());
+  m.newton = static_cast<long>(take());
+  m.factorizations = static_cast<long>(take());
+  m.events = static_cast<long>(take());
+  m.wall = take();
+  RUB_DEMAND(k + 4 <= s.size(), "restore: the checkpoint is truncated");
+  m.controller.load(s.data() + k);
+  k += 4;
+  m.reset_histories();
+  for (ElementSlot& e : m.slots) {
+    e.active_committed = take() != 0.0;
+    e.active = e.active_committed;
+    e.peak_force = take();
+    take_vec(e.f_committed);
+    e.f = e.f_committed;
+    const double len = take();
+    RUB_DEMAND((len >= 0.0) == (e.committed != nullptr), "restore: element history mismatch");
+    if (len > 0.0) {
+      const size_t n = static_cast<size_t>(len);
+      RUB_DEMAND(k + n <= s.size(), "restore: the checkpoint is truncated");
+      e.committed->load(s.subspan(k, n));
+      k += n;
+    }
+  }
+  RUB_DEMAND(k == s.size(), "restore: the checkpoint has trailing data");
+  m.init_status = Status::ok;
+  if (m.linear->speed_dependent() && m.linear->omega_ref() != omega_ref) m.refresh(omega_ref);
+}
 
 }  // namespace rub

@@ -35,6 +35,17 @@ struct MarcherOptions {
   bool adaptive = true;      // false: fixed step dt_max (used for shooting)
   bool condensed_newton = true;  // false: full Newton, a factorisation per iteration (benchmark)
   int max_newton_iterations = 25;
+  // Tuning (defaults suit most runs; rubtm binds the ones a case file may set):
+  double newton_tolerance = 1e-10;  // Newton converged: |residual_i| <= this * (|q_i| + q_ref)
+  double displacement_scale = 0.0;  // m: floor of q_ref in the error weights (0: none)
+  double dt_event = 0.0;     // s: a step in which a non-smooth element opens or closes must
+                             // be <= dt_event (0: dt_max / 8)
+  double force_change = 0.5;  // within a step > dt_event a non-smooth element's force may
+                              // change by at most this fraction of its peak so far (0: off)
+  int quiet_steps = 4;        // accepted quiet steps before the step doubles
+  double omega_refresh = 0.05;  // relative speed change that refreshes the factorised matrices
+  int cache_size = 6;           // factorisations kept (least recently used dropped)
+  Index dense_limit = 200;      // models up to this size use dense factorisations
   void validate() const;     // throws InputError naming the [timedomain] key
 };
 
@@ -45,6 +56,7 @@ struct MarcherSummary {
   long rejected_steps = 0;
   long newton_iterations = 0;
   long factorizations = 0;
+  long contact_events = 0;  // non-smooth elements opening or closing, over accepted steps
   double t_end = 0.0;
   double wall_time_s = 0.0;
   bool ok() const { return status == "ok"; }
@@ -80,6 +92,9 @@ class Marcher {
   const Eigen::VectorXd& q() const;
   const Eigen::VectorXd& v() const;
   const Eigen::VectorXd& a() const;
+  // Local displacement error estimate of the last accepted step (zero before
+  // the first), e = c h^2 (a_{n+1} - a_n) with the scheme's constant c.
+  const Eigen::VectorXd& error_estimate() const;
   // Committed history of element i (null for a history-free element).
   const History* history(size_t element) const;
 

@@ -1,0 +1,297 @@
+// The step residual, the condensed Newton on the non-linear DOFs and the full
+// Newton reference (see condensed_newton.hpp).
+
+#include "condensed_newton.hpp"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+
+namespace rub::detail {
+
+StepSolver::StepSolver(const LinearPart& linear, std::vector<ElementSlot>& slots)
+    : linear_(linear), slots_(slots), n_(linear.size()), nb_(linear.nb()) {
+  for (Eigen::VectorXd* v : {&qa_, &vt_, &x_, &xl_, &r_full_, &y_, &vel_, &acc_, &tmp_})
+    v->setZero(n_);
+  for (Eigen::VectorXd* v : {&z_, &zl_, &vb_, &g_, &r_, &dz_, &xb_}) v->setZero(nb_);
+  apos_.assign(static_cast<size_t>(nb_), -1);
+  active_.reserve(static_cast<size_t>(nb_));
+  gaa_.resize(nb_, nb_);
+  taa_.resize(nb_, nb_);
+  u_.resize(nb_);
+  rhs_a_.resize(nb_);
+}
+
+void StepSolver::predict(const StepInput& in) {
+  const double h = in.h;
+  qa_ = *in.q + h * *in.v + (h * h * (0.5 - in.c.beta)) * *in.a;
+  vt_ = *in.v + (h * (1.0 - in.c.gamma)) * *in.a;
+}
+
+void StepSolver::velocity(const StepInput& in, const Eigen::VectorXd& x,
+                          Eigen::VectorXd& v) const {
+  v = vt_ + (in.c.gamma / (in.c.beta * in.h)) * (x - qa_);
+}
+
+void StepSolver::residual_linear(const StepInput& in, const Eigen::VectorXd& x,
+                                 Eigen::VectorXd& out) {
+  const SchemeCoefficients& c = in.c;
+  const double ca = 1.0 / (c.beta * in.h * in.h);
+  velocity(in, x, vel_);
+  // Inertia at n+1-am.
+  acc_ = (ca * (1.0 - c.am)) * (x - qa_) + c.am * *in.a;
+  out.noalias() = linear_.mass() * acc_;
+  // Linear forces at n+1-af.
+  linear_.constant_force(x, vel_, in.step.to.omega, tmp_);
+  linear_.add_reference_force(slots_, x, vel_, tmp_);
+  out += (1.0 - c.af) * (tmp_ - *in.p) + c.af * (*in.l_committed - *in.f_committed);
+}
+
+double StepSolver::weighted_max(const Eigen::VectorXd& d, const Eigen::VectorXd& x,
+                                double q_ref) const {
+  double m = 0.0;
+  for (Index i = 0; i < d.size(); ++i)
+    m = std::max(m, std::abs(d[i]) / std::max(std::abs(x[i]) + q_ref, DBL_MIN));
+  return m;
+}
+
+Status StepSolver::evaluate_b(const Step& step, const Eigen::VectorXd& z,
+                              const Eigen::VectorXd& vb, bool jacobians, double cv,
+                              Eigen::VectorXd& g, std::string* message) {
+  g.setZero();
+  for (ElementSlot& s : slots_) {
+    if (s.kind != SlotKind::nonlinear && s.kind != SlotKind::speed_linear) continue;
+    const Index m = s.size();
+    for (Index i = 0; i < m; ++i) {
+      s.q[i] = z[s.zmap[static_cast<size_t>(i)]];
+      s.v[i] = vb[s.zmap[static_cast<size_t>(i)]];
+    }
+    Mat dq(s.dfdq), dv(s.dfdv);
+    const bool want_v = jacobians && s.traits.uses_velocity;
+    const Status st = s.element->evaluate(step, s.q, s.v, s.committed.get(), s.f,
+                                          jacobians ? &dq : nullptr, want_v ? &dv : nullptr,
+                                          s.trial.get());
+    if (st != Status::ok || !s.f.allFinite()) {
+      if (message) *message = s.element->describe() + (st == Status::fatal ? ": fatal" : ": retry");
+      return st == Status::fatal ? Status::fatal : Status::retry;
+    }
+    for (Index i = 0; i < m; ++i) g[s.zmap[static_cast<size_t>(i)]] += s.f[i];
+    if (s.kind == SlotKind::speed_linear) {
+      // Defect from the reference matrices in S: f + C_ref v + K_ref q.
+      Eigen::VectorXd& gi = g;
+      for (Index i = 0; i < m; ++i)
+        gi[s.zmap[static_cast<size_t>(i)]] += s.c_ref.row(i).dot(s.v) + s.k_ref.row(i).dot(s.q);
+    }
+    if (!jacobians) continue;
+    s.jac = s.dfdq;
+    if (want_v) s.jac += cv * s.dfdv;
+    if (s.kind == SlotKind::speed_linear) s.jac += s.k_ref + cv * s.c_ref;
+    if (!s.jac.allFinite()) {
+      if (message) *message = s.element->describe() + ": non-finite Jacobian";
+      return Status::retry;
+    }
+    s.active = (s.jac.array() != 0.0).any();
+  }
+  return Status::ok;
+}
+
+void StepSolver::condensed_correction(const StepInput& in, const Factorization& s) {
+  const double w = 1.0 - in.c.af;
+  const Eigen::MatrixXd& wb = s.wb();
+  // Active DOFs: rows and columns of the non-zero Jacobian entries.
+  active_.clear();
+  for (ElementSlot& e : slots_) {
+    if ((e.kind != SlotKind::nonlinear && e.kind != SlotKind::speed_linear) || !e.active) continue;
+    const Index m = e.size();
+    for (Index i = 0; i < m; ++i) {
+      if (!e.jac.row(i).any() && !e.jac.col(i).any()) continue;
+      const Index zi = e.zmap[static_cast<size_t>(i)];
+      if (apos_[static_cast<size_t>(zi)] < 0) {
+        apos_[static_cast<size_t>(zi)] = static_cast<Index>(active_.size());
+        active_.push_back(zi);
+      }
+    }
+  }
+  const Index na = static_cast<Index>(active_.size());
+  if (na == 0) {
+    dz_ = -r_;
+    return;
+  }
+  auto gaa = gaa_.topLeftCorner(na, na);
+  gaa.setZero();
+  for (ElementSlot& e : slots_) {
+    if ((e.kind != SlotKind::nonlinear && e.kind != SlotKind::speed_linear) || !e.active) continue;
+    const Index m = e.size();
+    for (Index i = 0; i < m; ++i) {
+      const Index ai = apos_[static_cast<size_t>(e.zmap[static_cast<size_t>(i)])];
+      if (ai < 0) continue;
+      for (Index j = 0; j < m; ++j) {
+        const Index aj = apos_[static_cast<size_t>(e.zmap[static_cast<size_t>(j)])];
+        if (aj >= 0) gaa(ai, aj) += e.jac(i, j);
+      }
+    }
+  }
+  auto taa = taa_.topLeftCorner(na, na);
+  // T = I - (1-af) W_AA G_AA.
+  for (Index i = 0; i < na; ++i)
+    for (Index j = 0; j < na; ++j) {
+      double sum = 0.0;
+      for (Index k = 0; k < na; ++k) sum += wb(active_[static_cast<size_t>(i)], active_[static_cast<size_t>(k)]) * gaa(k, j);
+      taa(i, j) = (i == j ? 1.0 : 0.0) - w * sum;
+    }
+  auto rhs = rhs_a_.head(na);
+  for (Index i = 0; i < na; ++i) rhs[i] = -r_[active_[static_cast<size_t>(i)]];
+  const Eigen::VectorXd dza = Eigen::PartialPivLU<Eigen::MatrixXd>(taa).solve(rhs);
+  auto u = u_.head(na);
+  u.noalias() = gaa * dza;
+  dz_ = -r_;
+  for (Index k = 0; k < na; ++k) dz_ += (w * u[k]) * wb.col(active_[static_cast<size_t>(k)]);
+  for (Index zi : active_) apos_[static_cast<size_t>(zi)] = -1;
+}
+
+StepResult StepSolver::solve_condensed(const StepInput& in, const Factorization& s) {
+  StepResult res;
+  predict(in);
+  const double w = 1.0 - in.c.af;
+  const double cv = in.c.gamma / (in.c.beta * in.h);
+  const auto& b = linear_.b_dofs();
+  x_ = qa_;
+  const bool exact =
+      !linear_.model_speed_dependent() || in.step.to.omega == linear_.omega_ref();
+  for (int pass = 0; pass < in.max_passes; ++pass) {
+    residual_linear(in, x_, r_full_);
+    s.solve(r_full_, y_);
+    xl_ = x_ - y_;
+    if (nb_ > 0) {
+      for (Index i = 0; i < nb_; ++i) zl_[i] = xl_[b[static_cast<size_t>(i)]];
+      // Start: the linear solution plus the last forces (pass 0), else the current x.
+      if (pass == 0) {
+        z_ = zl_;
+        if (in.g_guess)
+          for (Index j = 0; j < nb_; ++j)
+            if ((*in.g_guess)[j] != 0.0) z_ += (w * (*in.g_guess)[j]) * s.wb().col(j);
+      } else {
+        for (Index i = 0; i < nb_; ++i) z_[i] = x_[b[static_cast<size_t>(i)]];
+      }
+      bool converged = false;
+      for (int it = 0;; ++it) {
+        for (Index i = 0; i < nb_; ++i) {
+          const Index gi = b[static_cast<size_t>(i)];
+          vb_[i] = vt_[gi] + cv * (z_[i] - qa_[gi]);
+        }
+        const Status st = evaluate_b(in.step, z_, vb_, true, cv, g_, &res.message);
+        if (st != Status::ok) {
+          res.outcome = st == Status::fatal ? StepOutcome::fatal : StepOutcome::retry;
+          return res;
+        }
+        r_ = z_ - zl_;
+        for (Index j = 0; j < nb_; ++j)
+          if (g_[j] != 0.0) r_ -= (w * g_[j]) * s.wb().col(j);
+        if (weighted_max(r_, z_, in.q_ref) <= in.tolerance) {
+          converged = true;
+          break;
+        }
+        if (it >= in.max_iterations) break;
+        condensed_correction(in, s);
+        z_ += dz_;
+        ++res.iterations;
+        if (!z_.allFinite()) break;
+      }
+      if (!converged) {
+        res.outcome = StepOutcome::no_convergence;
+        res.message = "Newton did not converge in " + std::to_string(in.max_iterations) +
+                      " iterations";
+        return res;
+      }
+      xb_ = xl_;
+      for (Index j = 0; j < nb_; ++j)
+        if (g_[j] != 0.0) xb_ += (w * g_[j]) * s.w().col(j);
+    } else {
+      xb_ = xl_;
+    }
+    if (exact) {
+      x_ = xb_;
+      return res;
+    }
+    const bool done = pass > 0 && weighted_max(xb_ - x_, xb_, in.q_ref) <= in.tolerance;
+    x_ = xb_;
+    if (done) return res;
+  }
+  res.outcome = StepOutcome::no_convergence;
+  res.message = "the speed-dependent stiffness correction did not converge";
+  return res;
+}
+
+StepResult StepSolver::solve_full(const StepInput& in, Index dense_limit) {
+  StepResult res;
+  predict(in);
+  const SchemeCoefficients& c = in.c;
+  const double h = in.h;
+  const double w = 1.0 - c.af;
+  const double cv = c.gamma / (c.beta * h);
+  const auto& b = linear_.b_dofs();
+  SparseMatrix base = linear_.effective((1.0 - c.am) / (c.beta * h * h), w * cv, w);
+  if (linear_.model_speed_dependent()) base = base + w * linear_.stiffness_defect(in.step.to.omega);
+  const bool dense = linear_.size() <= dense_limit;
+  x_ = *in.q + h * *in.v + (0.5 * h * h) * *in.a;
+  for (int it = 0;; ++it) {
+    velocity(in, x_, vel_);
+    for (Index i = 0; i < nb_; ++i) {
+      z_[i] = x_[b[static_cast<size_t>(i)]];
+      vb_[i] = vel_[b[static_cast<size_t>(i)]];
+    }
+    const Status st = evaluate_b(in.step, z_, vb_, true, cv, g_, &res.message);
+    if (st != Status::ok) {
+      res.outcome = st == Status::fatal ? StepOutcome::fatal : StepOutcome::retry;
+      return res;
+    }
+    residual_linear(in, x_, r_full_);
+    for (Index i = 0; i < nb_; ++i) r_full_[b[static_cast<size_t>(i)]] -= w * g_[i];
+    // Tangent S - (1-af) B G B^T, factorised afresh.
+    std::vector<Triplet> t;
+    for (ElementSlot& e : slots_) {
+      if (e.kind != SlotKind::nonlinear && e.kind != SlotKind::speed_linear) continue;
+      for (Index i = 0; i < e.size(); ++i)
+        for (Index j = 0; j < e.size(); ++j)
+          if (e.jac(i, j) != 0.0)
+            t.emplace_back(e.dofs[static_cast<size_t>(i)], e.dofs[static_cast<size_t>(j)],
+                           -w * e.jac(i, j));
+    }
+    SparseMatrix gm(n_, n_);
+    gm.setFromTriplets(t.begin(), t.end());
+    const SparseMatrix tangent = base + gm;
+    ++res.factorizations;
+    if (dense) {
+      y_ = Eigen::PartialPivLU<Eigen::MatrixXd>(Eigen::MatrixXd(tangent)).solve(r_full_);
+    } else {
+      Eigen::SparseLU<SparseMatrix> lu;
+      lu.compute(tangent);
+      if (lu.info() != Eigen::Success) {
+        res.outcome = StepOutcome::no_convergence;
+        res.message = "singular tangent";
+        return res;
+      }
+      y_ = lu.solve(r_full_);
+    }
+    if (!y_.allFinite()) break;
+    if (weighted_max(y_, x_, in.q_ref) <= in.tolerance) return res;
+    if (it >= in.max_iterations) break;
+    x_ -= y_;
+    ++res.iterations;
+  }
+  res.outcome = StepOutcome::no_convergence;
+  res.message = "full Newton did not converge in " + std::to_string(in.max_iterations) +
+                " iterations";
+  return res;
+}
+
+const Eigen::VectorXd& StepSolver::residual_at_solution(const StepInput& in) {
+  predict(in);
+  const double w = 1.0 - in.c.af;
+  const auto& b = linear_.b_dofs();
+  residual_linear(in, x_, r_full_);
+  for (Index i = 0; i < nb_; ++i) r_full_[b[static_cast<size_t>(i)]] -= w * g_[i];
+  return r_full_;
+}
+
+}  // namespace rub::detail

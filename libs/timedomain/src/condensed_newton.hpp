@@ -1,0 +1,99 @@
+#pragma once
+// One implicit step of the marcher: the exact residual and two Newton solvers.
+//
+// With x = q_{n+1}, a(x) = (x - qa)/(beta h^2), v(x) = vt + gamma/(beta h) (x - qa),
+// qa = q_n + h v_n + h^2 (1/2 - beta) a_n and vt = v_n + h (1 - gamma) a_n, the
+// step solves R(x) = 0 with
+//   R(x) = M [(1-am) a + am a_n] + (1-af) L(x, v) + af L_n
+//          - (1-af) [p_{n+1} + B g(B^T x)] - af F_n
+// where L is the exact linear force of the model and the folded elements at the
+// step's speed (plus the reference force of the speed-dependent linear
+// elements), g the forces of the non-linear elements (and the speed-dependent
+// linear elements' defect from their reference matrices) on the DOFs B, and
+// L_n, F_n the committed linear and element forces of the last accepted state.
+//
+// Condensed Newton: x_lin = x - S^-1 R_lin(x) solves the linear part exactly
+// (R_lin: R without the g term); then on z = B^T x only
+//   r(z) = z - B^T x_lin - (1-af) W_B g(z) = 0,  W = S^-1 B,
+// each iteration a dense solve on the DOFs A of the elements whose Jacobian is
+// non-zero now: with G = dg/dz (non-zero on A only) and u = G_AA dz_A,
+//   (I - (1-af) W_AA G_AA) dz_A = -r_A,   dz = -r + (1-af) W_B[:, A] u,
+// and the full state is recovered once, x = x_lin + (1-af) W g. r is the exact
+// residual; when the speed moved the model stiffness off the factorised one,
+// further passes from the new x correct the linear part (a stale S costs passes,
+// never accuracy).
+// Full Newton (the reference): the complete tangent assembled and factorised at
+// every iteration.
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "linear_part.hpp"
+
+namespace rub::detail {
+
+struct StepInput {
+  SchemeCoefficients c;
+  double h = 0.0;
+  Step step;
+  const Eigen::VectorXd* q = nullptr;  // state n
+  const Eigen::VectorXd* v = nullptr;
+  const Eigen::VectorXd* a = nullptr;
+  const Eigen::VectorXd* l_committed = nullptr;  // L_n
+  const Eigen::VectorXd* f_committed = nullptr;  // F_n (loads + element forces)
+  const Eigen::VectorXd* p = nullptr;            // loads at t_{n+1}
+  const Eigen::VectorXd* g_guess = nullptr;      // B-space forces to start Newton from
+  double q_ref = 0.0;           // floor of the convergence weights
+  double tolerance = 1e-10;     // Newton: |correction_i| <= tolerance (|x_i| + q_ref)
+  int max_iterations = 25;
+  int max_passes = 12;          // linear-part passes (speed-dependent model stiffness)
+};
+
+enum class StepOutcome { converged, retry, no_convergence, fatal };
+
+struct StepResult {
+  StepOutcome outcome = StepOutcome::converged;
+  int iterations = 0;  // Newton iterations (condensed: z-space; full: factorised)
+  long factorizations = 0;
+  std::string message;
+};
+
+class StepSolver {
+ public:
+  StepSolver(const LinearPart& linear, std::vector<ElementSlot>& slots);
+
+  StepResult solve_condensed(const StepInput& in, const Factorization& s);
+  StepResult solve_full(const StepInput& in, Index dense_limit);
+
+  // After a converged solve: the step end x, and the B-space forces g at x.
+  const Eigen::VectorXd& x() const { return x_; }
+  const Eigen::VectorXd& g() const { return g_; }
+  // The exact residual R(x) at the solution (for tests), in force units.
+  const Eigen::VectorXd& residual_at_solution(const StepInput& in);
+
+  // Evaluates the non-linear and speed-dependent linear elements at B-space
+  // displacement z and velocity vb, filling g and (jacobians) the slots' jac
+  // with cv = gamma/(beta h). Public for the marcher's initial acceleration.
+  Status evaluate_b(const Step& step, const Eigen::VectorXd& z, const Eigen::VectorXd& vb,
+                    bool jacobians, double cv, Eigen::VectorXd& g, std::string* message);
+
+ private:
+  void predict(const StepInput& in);
+  void velocity(const StepInput& in, const Eigen::VectorXd& x, Eigen::VectorXd& v) const;
+  void residual_linear(const StepInput& in, const Eigen::VectorXd& x, Eigen::VectorXd& out);
+  double weighted_max(const Eigen::VectorXd& d, const Eigen::VectorXd& x, double q_ref) const;
+  // Small dense solve on the active DOFs: dz from r (see above).
+  void condensed_correction(const StepInput& in, const Factorization& s);
+
+  const LinearPart& linear_;
+  std::vector<ElementSlot>& slots_;
+  Index n_, nb_;
+  Eigen::VectorXd qa_, vt_, x_, xl_, r_full_, y_, vel_, acc_, tmp_;
+  Eigen::VectorXd z_, zl_, vb_, g_, r_, dz_, xb_;
+  std::vector<Index> active_, apos_;
+  Eigen::MatrixXd gaa_, taa_;
+  Eigen::VectorXd u_, rhs_a_;
+};
+
+}  // namespace rub::detail

@@ -1,0 +1,140 @@
+#pragma once
+// The linear part of the marcher's equations and its factorised effective
+// matrices (DESIGN.md, "The time marcher").
+//
+// Elements are sorted into four kinds:
+//  - folded: linear elements whose matrices do not depend on the speed (damping):
+//    their C and K join the model's, exactly, once and for all;
+//  - speed_linear: linear elements whose matrices change with omega (gyroscopics):
+//    their C, K at a reference speed omega_ref join the factorised matrix, and the
+//    difference from the exact force (evaluate() at the step's speed) is handled
+//    like a non-linear force on their DOFs, so the residual stays exact;
+//  - load: state-independent forces p(t), evaluated once per step;
+//  - nonlinear: everything else; Newton iterates on the union of their DOFs (and
+//    the speed_linear DOFs), selected by B.
+// S(h) = (1-am)/(beta h^2) M + (1-af) gamma/(beta h) C_ref + (1-af) K_ref is
+// factorised once per step size (dense LDLT/LU for small models, sparse
+// SimplicialLDLT/SparseLU for large ones; LU when S is unsymmetric, as with
+// gyroscopics) and kept in a small least-recently-used cache together with
+// W = S^-1 B and its rows W_B = B^T W. The cache is emptied when omega_ref moves.
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
+#include <memory>
+#include <vector>
+
+#include "rub/elements/element.hpp"
+#include "rub/model/linear_model.hpp"
+#include "scheme.hpp"
+
+namespace rub::detail {
+
+enum class SlotKind { folded, speed_linear, load, nonlinear };
+
+// One element and everything the marcher keeps for it (scratch sized once).
+struct ElementSlot {
+  const Element* element = nullptr;
+  SlotKind kind = SlotKind::nonlinear;
+  Traits traits;
+  std::vector<Index> dofs;   // global rows
+  std::vector<Index> zmap;   // local index -> position in B (nonlinear, speed_linear)
+  std::unique_ptr<History> committed, trial;
+  Eigen::VectorXd q, v, f;   // local scratch
+  Eigen::VectorXd f_committed;  // local force of the last accepted state
+  Eigen::MatrixXd dfdq, dfdv, jac;  // jac = d g / d z (see condensed_newton.hpp)
+  Eigen::MatrixXd c_ref, k_ref;     // speed_linear: local matrices at omega_ref
+  bool active = false;              // Jacobian non-zero at the latest evaluation
+  bool active_committed = false;    // ... at the last accepted state
+  double peak_force = 0.0;          // non-smooth: largest committed |force|_inf so far
+  Index size() const { return static_cast<Index>(dofs.size()); }
+};
+
+class LinearPart {
+ public:
+  // Classifies the elements (filling slots[i].kind, zmap) and folds the
+  // speed-independent linear ones.
+  LinearPart(const LinearModel& model, std::vector<ElementSlot>& slots);
+
+  Index size() const { return n_; }
+  Index nb() const { return static_cast<Index>(b_dofs_.size()); }
+  const std::vector<Index>& b_dofs() const { return b_dofs_; }
+  const SparseMatrix& mass() const { return model_.mass(); }
+  bool model_speed_dependent() const { return model_.speed_dependent(); }
+  bool speed_dependent() const { return speed_dependent_; }
+
+  // Linear force of the model and the folded elements at speed omega:
+  // out = C_c v + K_c q + K_model(omega) q (exact).
+  void constant_force(const Eigen::VectorXd& q, const Eigen::VectorXd& v, double omega,
+                      Eigen::VectorXd& out) const;
+  // Adds the reference force of the speed_linear elements, C_ref,e v + K_ref,e q.
+  void add_reference_force(const std::vector<ElementSlot>& slots, const Eigen::VectorXd& q,
+                           const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
+
+  // Reference speed of the factorised matrices.
+  double omega_ref() const { return omega_ref_; }
+  long generation() const { return generation_; }
+  // True when omega is far enough from omega_ref to refresh (fraction: relative change).
+  bool needs_refresh(double omega, double fraction) const;
+  // Rebuilds C_ref, K_ref (and the slots' local reference matrices) at omega.
+  void set_reference(double omega, std::vector<ElementSlot>& slots);
+  // The effective matrix S for the given coefficients at omega_ref.
+  SparseMatrix effective(double cm, double cc, double ck) const;
+  // The model stiffness defect K_model(omega) - K_model(omega_ref) (zero when the
+  // model is not speed dependent).
+  SparseMatrix stiffness_defect(double omega) const;
+  bool symmetric() const { return symmetric_; }
+
+ private:
+  const LinearModel& model_;
+  Index n_ = 0;
+  std::vector<Index> b_dofs_;
+  SparseMatrix c_const_, k_const_;  // folded elements (+ the model's K when constant)
+  SparseMatrix dk_;                 // K1 - K0 when the model is speed dependent
+  SparseMatrix c_ref_, k_ref_;      // everything at omega_ref, for S
+  bool speed_dependent_ = false;
+  bool symmetric_ = true;
+  double omega_ref_ = 0.0;
+  long generation_ = 0;
+};
+
+// S(h) factorised, with W = S^-1 B.
+class Factorization {
+ public:
+  Factorization(const SparseMatrix& s, bool dense, bool symmetric, const std::vector<Index>& b);
+  bool ok() const { return ok_; }
+  // out = S^-1 rhs (out may not alias rhs).
+  void solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& out) const;
+  const Eigen::MatrixXd& w() const { return w_; }    // n x nb
+  const Eigen::MatrixXd& wb() const { return wb_; }  // nb x nb
+
+  double h = 0.0;
+  long generation = -1;
+  long last_used = 0;
+
+ private:
+  enum class Kind { dense_ldlt, dense_lu, sparse_ldlt, sparse_lu } kind_;
+  Eigen::LDLT<Eigen::MatrixXd> ldlt_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  Eigen::SimplicialLDLT<SparseMatrix> sldlt_;
+  Eigen::SparseLU<SparseMatrix> slu_;
+  Eigen::MatrixXd w_, wb_;
+  bool ok_ = true;
+};
+
+class FactorCache {
+ public:
+  explicit FactorCache(int capacity) : capacity_(capacity) {}
+  // The factorisation of S(h) at the linear part's current reference; builds
+  // it (counting one factorisation) when it is not cached. Null when S is singular.
+  const Factorization* get(double h, const SchemeCoefficients& c, const LinearPart& linear,
+                           Index dense_limit, long* factorizations);
+  void clear() { entries_.clear(); }
+
+ private:
+  int capacity_;
+  long clock_ = 0;
+  std::vector<std::unique_ptr<Factorization>> entries_;
+};
+
+}  // namespace rub::detail

@@ -1,0 +1,97 @@
+// Step-size control on the ladder dt_max 2^-k (see step_controller.hpp).
+
+#include "step_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rub::detail {
+
+StepController::StepController(const MarcherOptions& options) : o_(options) {
+  dt_event_ = o_.dt_event > 0.0 ? o_.dt_event : o_.dt_max / 8.0;
+  max_level_ = 0;
+  while (step_at(max_level_ + 1) >= o_.dt_min * (1.0 - 1e-12) && max_level_ < 1000) ++max_level_;
+  event_level_ = 0;
+  while (step_at(event_level_) > dt_event_ * (1.0 + 1e-12)) ++event_level_;
+  reset(0.0);
+}
+
+double StepController::step_at(int level) const { return std::ldexp(o_.dt_max, -level); }
+
+void StepController::reset(double t0) {
+  t0_ = t0;
+  grid_ = 0.0;
+  quiet_ = 0;
+  level_ = 0;
+  if (o_.adaptive) {
+    const double dt0 = o_.dt_initial > 0.0 ? o_.dt_initial : o_.dt_max / 16.0;
+    while (step_at(level_) > dt0 * (1.0 + 1e-12) && level_ < max_level_) ++level_;
+  }
+}
+
+double StepController::propose(double t, double t_end, double* t_next) const {
+  const double h = step_at(level_);
+  double next = t + h;
+  if (!o_.adaptive) {
+    const double grid_next = t0_ + (grid_ + 1.0) * o_.dt_max;
+    if (next >= grid_next - 1e-9 * h) next = grid_next;
+  }
+  if (next >= t_end - 1e-9 * h) next = t_end;
+  *t_next = next;
+  // A step that differs from the ladder's by round-off only (landing on a grid
+  // point or t_end) uses the ladder's size, so that its factorisation is reused.
+  const double step = next - t;
+  return std::abs(step - h) <= 1e-9 * h ? h : step;
+}
+
+bool StepController::on_failure() {
+  quiet_ = 0;
+  ++level_;
+  return level_ <= max_level_;
+}
+
+bool StepController::on_rejection(Limit why, double err) {
+  quiet_ = 0;
+  switch (why) {
+    case Limit::error: {
+      const double levels = std::ceil(std::log2(std::cbrt(2.0 * err)));
+      level_ += std::clamp(static_cast<int>(levels), 1, 8);
+      break;
+    }
+    case Limit::contact_state: level_ = std::max(level_ + 1, event_level_); break;
+    case Limit::force_change: ++level_; break;
+  }
+  return level_ <= max_level_;
+}
+
+void StepController::on_accept(double t_next, bool quiet) {
+  if (!o_.adaptive) {
+    const double grid_next = t0_ + (grid_ + 1.0) * o_.dt_max;
+    if (t_next == grid_next) {
+      grid_ += 1.0;
+      level_ = 0;
+    }
+    return;
+  }
+  quiet_ = quiet ? quiet_ + 1 : 0;
+  if (quiet_ >= o_.quiet_steps && level_ > 0) {
+    --level_;
+    quiet_ = 0;
+  }
+}
+
+void StepController::save(std::vector<double>* out) const {
+  out->push_back(level_);
+  out->push_back(quiet_);
+  out->push_back(grid_);
+  out->push_back(t0_);
+}
+
+void StepController::load(const double* in) {
+  level_ = static_cast<int>(in[0]);
+  quiet_ = static_cast<int>(in[1]);
+  grid_ = in[2];
+  t0_ = in[3];
+}
+
+}  // namespace rub::detail

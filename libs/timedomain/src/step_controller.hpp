@@ -1,0 +1,60 @@
+#pragma once
+// Step-size control of the marcher on the ladder h = dt_max 2^-k.
+//
+// Adaptive: after a converged step the local error estimate (scheme.hpp) is
+// measured in the weighted max norm err = max_i |e_i| / (tolerance (|q_i| + q_ref));
+// err > 1 rejects the step and goes down enough levels for err (h'/h)^3 <= 1/2;
+// a Newton failure or a retry Status halves the step. A step in which a
+// non-smooth element opens or closes is accepted only when h <= dt_event (else it
+// is redone at the largest ladder step <= dt_event), and within a step longer
+// than dt_event a non-smooth element's force may change by at most
+// force_change times its peak force so far (else the step is halved): contact
+// onsets and releases are thereby located to within dt_event. After
+// quiet_steps accepted steps with err <= 1/16 and no contact event the step
+// doubles. A step below dt_min is a step collapse.
+// Fixed (adaptive = false): steps of dt_max on the grid t0 + k dt_max; a failed
+// step is redone as halves (recursively) that land on the same grid points.
+// propose() is pure; on_*() update the controller's memory.
+
+#include "rub/timedomain/marcher.hpp"
+
+namespace rub::detail {
+
+class StepController {
+ public:
+  explicit StepController(const MarcherOptions& options);
+
+  void reset(double t0);
+  // The next step from t (t_next <= t_end; the step is t_next - t).
+  double propose(double t, double t_end, double* t_next) const;
+
+  // A failed solve (retry, Newton failure, singular matrix): halves. False: collapse.
+  bool on_failure();
+  // A converged step judged too long: error err (> 1), or a contact limit.
+  enum class Limit { error, contact_state, force_change };
+  bool on_rejection(Limit why, double err);
+  // An accepted step (t_next as proposed); quiet: err <= 1/16 and no contact event.
+  void on_accept(double t_next, bool quiet);
+
+  // Whether a step of length h may contain a contact event.
+  bool event_allowed(double h) const { return h <= dt_event_ * (1.0 + 1e-12); }
+  double dt_event() const { return dt_event_; }
+  int level() const { return level_; }
+
+  // Checkpoint state (4 numbers).
+  void save(std::vector<double>* out) const;
+  void load(const double* in);
+
+ private:
+  double step_at(int level) const;
+  MarcherOptions o_;
+  double dt_event_;
+  int max_level_;    // deepest level with h >= dt_min
+  int event_level_;  // shallowest level with h <= dt_event
+  int level_ = 0;
+  int quiet_ = 0;
+  double grid_ = 0.0;  // fixed step: index of the last grid point reached
+  double t0_ = 0.0;
+};
+
+}  // namespace rub::detail

@@ -1,0 +1,2 @@
+rub_add_test(test_marcher_linear SOURCES test_marcher_linear.cpp LIBS rub::timedomain)
+rub_add_test(test_marcher_nonlinear SOURCES test_marcher_nonlinear.cpp LIBS rub::timedomain)

@@ -1,0 +1,109 @@
+#pragma once
+// Small models and elements for the marcher's tests, built directly in C++.
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCore>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rub/elements/element.hpp"
+#include "rub/elements/schedule.hpp"
+#include "rub/elements/textbook.hpp"
+#include "rub/model/linear_model.hpp"
+#include "rub/timedomain/marcher.hpp"
+
+namespace rub::test {
+
+inline LinearModel make_model(const Eigen::MatrixXd& m, const Eigen::MatrixXd& k,
+                              std::optional<SpeedStiffness> speed = std::nullopt) {
+  std::vector<DofInfo> dofs;
+  for (Index i = 0; i < m.rows(); ++i) {
+    std::string label = std::to_string(i + 1);
+    label.insert(label.begin(), 'q');
+    dofs.push_back({label, "", Partition::other, -1});
+  }
+  return LinearModel(m.sparseView(), k.sparseView(0.0, 0.0), DofMap(dofs), std::move(speed),
+                     "test model");
+}
+
+// A linear oscillator m q'' + k q = 0 (k may be zero).
+inline LinearModel oscillator(double m, double k) {
+  return make_model(Eigen::MatrixXd::Constant(1, 1, m), Eigen::MatrixXd::Constant(1, 1, k));
+}
+
+inline std::vector<const Element*> raw(const std::vector<std::unique_ptr<Element>>& e) {
+  std::vector<const Element*> r;
+  for (const auto& x : e) r.push_back(x.get());
+  return r;
+}
+
+// Fixed-step options of a scheme.
+inline MarcherOptions fixed(Scheme scheme, double h, double rho = 0.9) {
+  MarcherOptions o;
+  o.scheme = scheme;
+  o.rho_inf = scheme == Scheme::hht ? std::max(rho, 0.5) : rho;
+  o.dt_max = h;
+  o.dt_min = h / 1024;
+  o.adaptive = false;
+  o.newton_tolerance = 1e-13;
+  return o;
+}
+
+inline const Scheme kSchemes[] = {Scheme::generalized_alpha, Scheme::hht, Scheme::newmark};
+
+// A gyroscopic pair on two rotation DOFs (a test element of the Element
+// contract): f = -omega G v with G = Ip [[0, 1], [-1, 0]], declared linear.
+class Gyroscopic final : public Element {
+ public:
+  Gyroscopic(Index a, Index b, double ip) : dofs_{a, b}, ip_(ip) {}
+  std::span<const Index> dofs() const override { return dofs_; }
+  Traits traits() const override {
+    Traits t;
+    t.linear = true;
+    t.uses_velocity = true;
+    return t;
+  }
+  Status evaluate(const Step& step, ConstVec, ConstVec v, const History*, Vec force, Mat* dfdq,
+                  Mat* dfdv, History*) const override {
+    const double w = step.to.omega * ip_;
+    force[0] = -w * v[1];
+    force[1] = w * v[0];
+    if (dfdq) dfdq->setZero();
+    if (dfdv) *dfdv << 0.0, -w, w, 0.0;
+    return Status::ok;
+  }
+  bool linear_matrices(double omega, std::vector<Triplet>* c, std::vector<Triplet>*) const override {
+    if (c) {
+      c->emplace_back(dofs_[0], dofs_[1], omega * ip_);
+      c->emplace_back(dofs_[1], dofs_[0], -omega * ip_);
+    }
+    return true;
+  }
+
+ private:
+  std::array<Index, 2> dofs_;
+  double ip_;
+};
+
+// A force-free element that asks for a shorter step whenever the step is longer
+// than `limit` (as an element does when a table or a cell would be skipped).
+class StepLimiter final : public Element {
+ public:
+  StepLimiter(Index dof, double limit) : dof_{dof}, limit_(limit) {}
+  std::span<const Index> dofs() const override { return dof_; }
+  Traits traits() const override { return Traits{}; }
+  Status evaluate(const Step& step, ConstVec, ConstVec, const History*, Vec force, Mat* dfdq,
+                  Mat* dfdv, History*) const override {
+    force.setZero();
+    if (dfdq) dfdq->setZero();
+    if (dfdv) dfdv->setZero();
+    return step.to.t - step.from.t > limit_ * (1.0 + 1e-12) ? Status::retry : Status::ok;
+  }
+
+ private:
+  std::array<Index, 1> dof_;
+  double limit_;
+};
+
+}  // namespace rub::test
