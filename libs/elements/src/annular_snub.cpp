@@ -199,7 +199,8 @@ Status AnnularSnub::evaluate(const Step& step, ConstVec q, ConstVec v, const His
 std::vector<std::string> AnnularSnub::probe_names() const {
   std::vector<std::string> names;
   for (int j = 1; j <= blades(); ++j) {
-    const std::string b = "blade" + std::to_string(j);
+    std::string b = "blade";
+    b += std::to_string(j);
     names.push_back(b + ".force");
     names.push_back(b + ".incursion");
     names.push_back(b + ".contact");

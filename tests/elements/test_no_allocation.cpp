@@ -1,0 +1,125 @@
+// evaluate() does not allocate: a replaced global operator new and interposed
+// malloc/calloc/realloc (Eigen allocates with malloc) count every allocation made
+// by this executable while elements are evaluated repeatedly.
+#include <doctest/doctest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "element_test_support.hpp"
+#include "ring_model.hpp"
+#include "rub/elements/annular_snub.hpp"
+#include "rub/elements/centreline_snub.hpp"
+#include "rub/elements/gyroscopic.hpp"
+#include "rub/elements/loads.hpp"
+#include "rub/elements/textbook.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+// glibc's own entry points, so that the interposed functions can forward to them.
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* malloc(std::size_t size) {
+  ++g_allocations;
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t n, std::size_t size) {
+  ++g_allocations;
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, std::size_t size) {
+  ++g_allocations;
+  return __libc_realloc(p, size);
+}
+}
+
+void* operator new(std::size_t size) {
+  if (void* p = std::malloc(size ? size : 1)) return p;  // counted by malloc
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace rub;
+using namespace rub::testing;
+
+namespace {
+
+// Allocations made by `calls` evaluations with every output requested.
+long allocations_of(const Element& e, int calls, double theta0, const Eigen::VectorXd& q0) {
+  const Index n = static_cast<Index>(e.dofs().size());
+  Eigen::VectorXd q = q0, v = Eigen::VectorXd::Constant(n, 0.01), f(n);
+  Eigen::MatrixXd jq(n, n), jv(n, n);
+  Eigen::Ref<Eigen::MatrixXd> rq(jq), rv(jv);
+  Step s = step_at(0.0, theta0, 300.0);
+  const long before = g_allocations.load();
+  for (int i = 0; i < calls; ++i) {
+    s.to.theta = theta0 + 0.013 * i;
+    s.to.t = 1e-4 * i;
+    e.evaluate(s, q, v, nullptr, f, &rq, &rv, nullptr);
+    e.evaluate(s, q, v, nullptr, f, nullptr, nullptr, nullptr);
+  }
+  return g_allocations.load() - before;
+}
+
+}  // namespace
+
+TEST_CASE("the allocation counter sees allocations") {
+  const long before = g_allocations.load();
+  // Called as a function (new-expressions may be elided by the optimiser).
+  void* p = ::operator new(64);
+  ::operator delete(p);
+  CHECK(g_allocations.load() - before == 1);
+  const long eigen_before = g_allocations.load();
+  Eigen::VectorXd x = Eigen::VectorXd::Random(100);  // Eigen's heap storage: malloc
+  CHECK(x.size() == 100);
+  CHECK(g_allocations.load() - eigen_before >= 1);
+}
+
+TEST_CASE("annular_snub evaluate() does not allocate (rigid with profiles, and flexible ring)") {
+  CasingProfileParams spot{.kind = ProfileKind::high_spot, .angle = 1.0, .width = 0.5,
+                           .height = 5e-5};
+  AnnularSnub rigid({.blades = 24, .stiffness = 1e6, .clearance = 1e-4, .friction = 0.1,
+                     .profiles = {spot}, .radius = 0.3});
+  Eigen::VectorXd q = Eigen::Vector2d(1.5e-4, -0.5e-4);
+  CHECK(allocations_of(rigid, 1000, 0.0, q) == 0);
+
+  const int nodes = 24;
+  AnnularSnubParams p{.blades = 12, .stiffness = 1e6, .clearance = 1e-4, .friction = 0.1};
+  for (int i = 0; i < nodes; ++i) {
+    p.ring_x.push_back(2 + 2 * i);
+    p.ring_y.push_back(3 + 2 * i);
+    p.ring_angles.push_back(2 * 3.14159265358979 * i / nodes);
+  }
+  AnnularSnub flexible(p);
+  Eigen::VectorXd qf = Eigen::VectorXd::Constant(2 + 2 * nodes, 1e-6);
+  qf.head(2) << 2e-4, 1e-4;
+  // Sanity: some blades are in contact, so the contact path is exercised.
+  Eigen::VectorXd f(2 + 2 * nodes);
+  flexible.evaluate(step_at(0, 0, 300), qf, qf, nullptr, f, nullptr, nullptr, nullptr);
+  REQUIRE(f.head(2).norm() > 0.0);
+  CHECK(allocations_of(flexible, 1000, 0.0, qf) == 0);
+}
+
+TEST_CASE("the other elements' evaluate() does not allocate") {
+  Eigen::VectorXd q2 = Eigen::Vector2d(2e-4, 0.0);
+  CHECK(allocations_of(CentrelineSnub({.clearance = 1e-4, .stiffness = 1e7, .friction = 0.1,
+                                       .radius = 0.2}),
+                       200, 0.0, q2) == 0);
+  CHECK(allocations_of(Gyroscopic({.dof_rx = 0, .dof_ry = 1, .polar_inertia = 0.1}), 200, 0.0,
+                       q2) == 0);
+  auto unbalance = make_unbalance({.dof_x = 0, .dof_y = 1, .me = 1e-3});
+  CHECK(allocations_of(*unbalance, 200, 0.0, q2) == 0);
+  auto gap = make_gap_spring({.dof_a = 0, .dof_b = 1, .gap = 1e-4, .stiffness = 1e6});
+  CHECK(allocations_of(*gap, 200, 0.0, q2) == 0);
+  auto cubic = make_cubic_spring({.dof_a = 0, .dof_b = 1, .k3 = 1e9});
+  CHECK(allocations_of(*cubic, 200, 0.0, q2) == 0);
+}
