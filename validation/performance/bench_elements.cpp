@@ -1,0 +1,105 @@
+// Cost of one annular_snub evaluate() with Jacobians for 12 and 120 blades on
+// 24- and 240-node flexible rings, with one blade or every blade in contact.
+// Printed as ns per call; never asserted. Columns:
+//   jac      evaluate() with dfdq and dfdv
+//   force    evaluate() without Jacobians
+//   zero     reference floor: zeroing the two dense (2 + 2M)^2 Jacobians alone
+//   rigid    the same blades on a rigid casing (dofs: the rotor only), with Jacobians
+// The element's own work grows with the blades in contact; with Jacobians the
+// zeroing of the dense outputs (which the contract asks for) grows with M^2.
+
+#include <Eigen/Core>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "rub/elements/annular_snub.hpp"
+
+using namespace rub;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+template <class F>
+double ns_per_call(F&& f) {
+  using clock = std::chrono::steady_clock;
+  long calls = 0;
+  const auto start = clock::now();
+  double elapsed = 0.0;
+  do {
+    for (int i = 0; i < 64; ++i) f(calls + i);
+    calls += 64;
+    elapsed = std::chrono::duration<double>(clock::now() - start).count();
+  } while (elapsed < 0.1);
+  return 1e9 * elapsed / static_cast<double>(calls);
+}
+
+AnnularSnubParams params(int blades, int nodes, bool all_in_contact) {
+  AnnularSnubParams p{.blades = blades, .stiffness = 1e6, .clearance = 1e-4, .friction = 0.1};
+  // A segment of the casing closer than the clearance: over the whole circle (every
+  // blade in contact) or narrower than one blade pitch (one blade at most).
+  const double width = all_in_contact ? 2 * kPi : 0.9 * 2 * kPi / blades;
+  p.profiles.push_back({.kind = ProfileKind::segment, .angle = 0.0, .width = width,
+                        .height = 2e-4});
+  for (int i = 0; i < nodes; ++i) {
+    p.ring_x.push_back(2 + 2 * i);
+    p.ring_y.push_back(3 + 2 * i);
+    p.ring_angles.push_back(2 * kPi * i / nodes);
+  }
+  return p;
+}
+
+}  // namespace
+
+int main() {
+  std::printf("annular_snub evaluate(): ns per call\n");
+  std::printf("%7s %6s %9s %12s %12s %12s %12s\n", "blades", "ring", "contacts", "jac", "force",
+              "zero", "rigid");
+  for (int blades : {12, 120})
+    for (int nodes : {24, 240})
+      for (bool many : {false, true}) {
+        const AnnularSnub e(params(blades, nodes, many));
+        AnnularSnubParams rp = params(blades, nodes, many);
+        rp.ring_x.clear(), rp.ring_y.clear(), rp.ring_angles.clear();
+        const AnnularSnub rigid(rp);
+        const Index n = static_cast<Index>(e.dofs().size());
+        Eigen::VectorXd q = Eigen::VectorXd::Constant(n, 1e-6), v = Eigen::VectorXd::Zero(n);
+        Eigen::VectorXd f(n);
+        Eigen::MatrixXd jq(n, n), jv(n, n);
+        Eigen::Ref<Eigen::MatrixXd> rq(jq), rv(jv);
+        Eigen::VectorXd q2 = q.head(2), v2 = v.head(2), f2(2);
+        Eigen::MatrixXd jq2(2, 2), jv2(2, 2);
+        Eigen::Ref<Eigen::MatrixXd> rq2(jq2), rv2(jv2);
+        Step s;
+        s.to = {0.0, 0.0, 300.0, 0.0};
+        // Count the contacts at theta = 0 (the segment is centred on blade 1).
+        Eigen::VectorXd pr(3 * blades);
+        e.probe(s, q, v, nullptr, pr);
+        int contacts = 0;
+        for (int j = 0; j < blades; ++j) contacts += pr[3 * j + 2] > 0.5;
+        // Small angle changes keep the same contacts while defeating any caching.
+        const double jiggle = 1e-3 * 2 * kPi / blades;
+        const double t_jac = ns_per_call([&](long i) {
+          s.to.theta = jiggle * static_cast<double>(i % 7);
+          e.evaluate(s, q, v, nullptr, f, &rq, &rv, nullptr);
+        });
+        const double t_force = ns_per_call([&](long i) {
+          s.to.theta = jiggle * static_cast<double>(i % 7);
+          e.evaluate(s, q, v, nullptr, f, nullptr, nullptr, nullptr);
+        });
+        const double t_zero = ns_per_call([&](long) {
+          rq.setZero();
+          rv.setZero();
+        });
+        const double t_rigid = ns_per_call([&](long i) {
+          s.to.theta = jiggle * static_cast<double>(i % 7);
+          rigid.evaluate(s, q2, v2, nullptr, f2, &rq2, &rv2, nullptr);
+        });
+        std::printf("%7d %6d %9d %12.0f %12.0f %12.0f %12.0f\n", blades, nodes, contacts, t_jac,
+                    t_force, t_zero, t_rigid);
+        if (!f.allFinite() || !jq.allFinite()) return 1;
+      }
+  return 0;
+}
