@@ -355,3 +355,34 @@ TEST_CASE("annular snub from a table: profiles, ring and parameter errors") {
   CHECK(flex->dofs()[2] == 2);
   CHECK(flex->dofs()[13] == 13);
 }
+
+TEST_CASE("annular snub: evaluate_sparse gives the same force and the dense Jacobians' entries") {
+  AnnularSnubParams prm = ring_params(24, {0.0, 0.7, 1.6, 2.2, 3.0, 3.9, 4.6, 5.5});
+  prm.radius = 0.2;
+  prm.slip_velocity = 0.05;
+  const AnnularSnub e(prm);
+  const SparseJacobian* sparse_capability = dynamic_cast<const SparseJacobian*>(
+      static_cast<const Element*>(&e));
+  REQUIRE(sparse_capability != nullptr);
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Step s = step_at(0.0, 2 * kPi * unit(rng), 0.3 * unit(rng));
+    Eigen::VectorXd q(18), v(18);
+    for (Index i = 0; i < 18; ++i) q[i] = 3e-5 * unit(rng), v[i] = 0.01 * unit(rng);
+    q.head(2) += 1.5 * kC * er(kPi * unit(rng));
+    Eigen::VectorXd fd(18), fs(18);
+    Eigen::MatrixXd jq(18, 18), jv(18, 18);
+    Eigen::Ref<Eigen::MatrixXd> rq(jq), rv(jv);
+    REQUIRE(e.evaluate(s, q, v, nullptr, fd, &rq, &rv, nullptr) == Status::ok);
+    std::vector<Triplet> tq, tv;
+    REQUIRE(e.evaluate_sparse(s, q, v, nullptr, fs, &tq, &tv, nullptr) == Status::ok);
+    CHECK((fd.array() == fs.array()).all());
+    CHECK(static_cast<Index>(tq.size()) <= e.max_jacobian_entries());
+    SparseMatrix sq(18, 18), sv(18, 18);
+    sq.setFromTriplets(tq.begin(), tq.end());
+    sv.setFromTriplets(tv.begin(), tv.end());
+    CHECK((Eigen::MatrixXd(sq) - jq).cwiseAbs().maxCoeff() <= 1e-12 * jq.cwiseAbs().maxCoeff());
+    CHECK((Eigen::MatrixXd(sv) - jv).cwiseAbs().maxCoeff() <= 1e-12 * (1.0 + jv.cwiseAbs().maxCoeff()));
+  }
+}

@@ -107,6 +107,20 @@ TEST_CASE("annular_snub evaluate() does not allocate (rigid with profiles, and f
   flexible.evaluate(step_at(0, 0, 300), qf, qf, nullptr, f, nullptr, nullptr, nullptr);
   REQUIRE(f.head(2).norm() > 0.0);
   CHECK(allocations_of(flexible, 1000, 0.0, qf) == 0);
+
+  // The sparse path, with lists reserved once by the caller.
+  std::vector<Triplet> tq, tv;
+  tq.reserve(static_cast<size_t>(flexible.max_jacobian_entries()));
+  tv.reserve(static_cast<size_t>(flexible.max_jacobian_entries()));
+  Eigen::VectorXd vf = Eigen::VectorXd::Constant(qf.size(), 0.01);
+  Step s = step_at(0.0, 0.0, 300.0);
+  const long before = g_allocations.load();
+  for (int i = 0; i < 1000; ++i) {
+    s.to.theta = 0.013 * i;
+    flexible.evaluate_sparse(s, qf, vf, nullptr, f, &tq, &tv, nullptr);
+  }
+  CHECK(g_allocations.load() - before == 0);
+  CHECK(!tq.empty());
 }
 
 TEST_CASE("the other elements' evaluate() does not allocate") {

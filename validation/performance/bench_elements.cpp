@@ -4,6 +4,7 @@
 //   jac      evaluate() with dfdq and dfdv
 //   force    evaluate() without Jacobians
 //   zero     reference floor: zeroing the two dense (2 + 2M)^2 Jacobians alone
+//   sparse   evaluate_sparse(): Jacobians as triplets (the SparseJacobian capability)
 //   rigid    the same blades on a rigid casing (dofs: the rotor only), with Jacobians
 // The element's own work grows with the blades in contact; with Jacobians the
 // zeroing of the dense outputs (which the contract asks for) grows with M^2.
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <vector>
 
 #include "rub/elements/annular_snub.hpp"
 
@@ -55,8 +57,8 @@ AnnularSnubParams params(int blades, int nodes, bool all_in_contact) {
 
 int main() {
   std::printf("annular_snub evaluate(): ns per call\n");
-  std::printf("%7s %6s %9s %12s %12s %12s %12s\n", "blades", "ring", "contacts", "jac", "force",
-              "zero", "rigid");
+  std::printf("%7s %6s %9s %12s %12s %12s %12s %12s\n", "blades", "ring", "contacts", "jac",
+              "force", "zero", "sparse", "rigid");
   for (int blades : {12, 120})
     for (int nodes : {24, 240})
       for (bool many : {false, true}) {
@@ -93,12 +95,19 @@ int main() {
           rq.setZero();
           rv.setZero();
         });
+        std::vector<Triplet> tq, tv;
+        tq.reserve(static_cast<size_t>(e.max_jacobian_entries()));
+        tv.reserve(static_cast<size_t>(e.max_jacobian_entries()));
+        const double t_sparse = ns_per_call([&](long i) {
+          s.to.theta = jiggle * static_cast<double>(i % 7);
+          e.evaluate_sparse(s, q, v, nullptr, f, &tq, &tv, nullptr);
+        });
         const double t_rigid = ns_per_call([&](long i) {
           s.to.theta = jiggle * static_cast<double>(i % 7);
           rigid.evaluate(s, q2, v2, nullptr, f2, &rq2, &rv2, nullptr);
         });
-        std::printf("%7d %6d %9d %12.0f %12.0f %12.0f %12.0f\n", blades, nodes, contacts, t_jac,
-                    t_force, t_zero, t_rigid);
+        std::printf("%7d %6d %9d %12.0f %12.0f %12.0f %12.0f %12.0f\n", blades, nodes, contacts,
+                    t_jac, t_force, t_zero, t_sparse, t_rigid);
         if (!f.allFinite() || !jq.allFinite()) return 1;
       }
   return 0;

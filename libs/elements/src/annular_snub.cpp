@@ -136,11 +136,10 @@ AnnularSnub::Blade AnnularSnub::blade(const Step& step, double ct, double st, in
   return b;
 }
 
-Status AnnularSnub::evaluate(const Step& step, ConstVec q, ConstVec v, const History*, Vec force,
-                             Mat* dfdq, Mat* dfdv, History*) const {
+template <class Add>
+Status AnnularSnub::accumulate(const Step& step, ConstVec q, ConstVec v, Vec force, bool want_q,
+                               bool want_v, Add&& add) const {
   force.setZero();
-  if (dfdq) dfdq->setZero();
-  if (dfdv) dfdv->setZero();
   const double omega = step.to.omega;
   const double sign = omega > 0.0 ? 1.0 : (omega < 0.0 ? -1.0 : 0.0);
   const int n = blades();
@@ -172,28 +171,49 @@ Status AnnularSnub::evaluate(const Step& step, ConstVec q, ConstVec v, const His
       force[row[e]] += coef[e] * f[0];
       force[row[e] + 1] += coef[e] * f[1];
     }
-    if (dfdq) {
+    if (want_q) {
       // A = dF/du_rotor = -k (e_r + mu s e_t) e_r^T.
       const double g[2] = {-k_ * (er[0] + mu_ * s * et[0]), -k_ * (er[1] + mu_ * s * et[1])};
       for (int e = 0; e < entities; ++e)
         for (int h = 0; h < entities; ++h) {
           const double cc = coef[e] * coef[h];
           for (int r = 0; r < 2; ++r)
-            for (int c = 0; c < 2; ++c) (*dfdq)(row[e] + r, row[h] + c) += cc * g[r] * er[c];
+            for (int c = 0; c < 2; ++c) add(0, row[e] + r, row[h] + c, cc * g[r] * er[c]);
         }
     }
-    if (dfdv && ds != 0.0) {
+    if (want_v && ds != 0.0) {
       // B = dF/dv_rotor = -k d mu s' e_t e_t^T.
       const double gb = -k_ * b.incursion * mu_ * ds;
       for (int e = 0; e < entities; ++e)
         for (int h = 0; h < entities; ++h) {
           const double cc = coef[e] * coef[h] * gb;
           for (int r = 0; r < 2; ++r)
-            for (int c = 0; c < 2; ++c) (*dfdv)(row[e] + r, row[h] + c) += cc * et[r] * et[c];
+            for (int c = 0; c < 2; ++c) add(1, row[e] + r, row[h] + c, cc * et[r] * et[c]);
         }
     }
   }
   return detail::finite_or_retry(force);
+}
+
+Status AnnularSnub::evaluate(const Step& step, ConstVec q, ConstVec v, const History*, Vec force,
+                             Mat* dfdq, Mat* dfdv, History*) const {
+  if (dfdq) dfdq->setZero();
+  if (dfdv) dfdv->setZero();
+  Mat* out[2] = {dfdq, dfdv};
+  return accumulate(step, q, v, force, dfdq != nullptr, dfdv != nullptr,
+                    [&out](int which, Index r, Index c, double x) { (*out[which])(r, c) += x; });
+}
+
+Status AnnularSnub::evaluate_sparse(const Step& step, ConstVec q, ConstVec v, const History*,
+                                    Vec force, std::vector<Triplet>* dfdq,
+                                    std::vector<Triplet>* dfdv, History*) const {
+  if (dfdq) dfdq->clear();
+  if (dfdv) dfdv->clear();
+  std::vector<Triplet>* out[2] = {dfdq, dfdv};
+  return accumulate(step, q, v, force, dfdq != nullptr, dfdv != nullptr,
+                    [&out](int which, Index r, Index c, double x) {
+                      out[which]->emplace_back(r, c, x);
+                    });
 }
 
 std::vector<std::string> AnnularSnub::probe_names() const {

@@ -27,7 +27,9 @@
 // dofs(): rotor x, rotor y, then ring node 1 x, y, node 2 x, y, ... in the order given.
 // Probes per blade j: "blade<j>.force" (normal contact force, N, >= 0),
 // "blade<j>.incursion" (d_j, m; negative: open), "blade<j>.contact" (0/1).
-// evaluate() does not allocate.
+// evaluate() does not allocate. With a large ring, evaluate_sparse() (the
+// SparseJacobian capability) returns the Jacobians as triplets and avoids zeroing
+// the dense (2 + 2M)^2 outputs.
 
 #include <memory>
 #include <optional>
@@ -36,6 +38,7 @@
 
 #include "rub/elements/casing_profile.hpp"
 #include "rub/elements/element.hpp"
+#include "rub/elements/sparse_jacobian.hpp"
 
 namespace rub {
 
@@ -55,7 +58,7 @@ struct AnnularSnubParams {
   std::string where{};
 };
 
-class AnnularSnub final : public Element {
+class AnnularSnub final : public Element, public SparseJacobian {
  public:
   // Throws InputError naming the key on invalid parameters.
   explicit AnnularSnub(const AnnularSnubParams& p);
@@ -64,6 +67,10 @@ class AnnularSnub final : public Element {
   Traits traits() const override;
   Status evaluate(const Step& step, ConstVec q, ConstVec v, const History* committed, Vec force,
                   Mat* dfdq, Mat* dfdv, History* trial) const override;
+  Index max_jacobian_entries() const override { return 36 * static_cast<Index>(blades()); }
+  Status evaluate_sparse(const Step& step, ConstVec q, ConstVec v, const History* committed,
+                         Vec force, std::vector<Triplet>* dfdq, std::vector<Triplet>* dfdv,
+                         History* trial) const override;
   std::vector<std::string> probe_names() const override;
   void probe(const Step& step, ConstVec q, ConstVec v, const History* committed,
              Vec values) const override;
@@ -82,6 +89,11 @@ class AnnularSnub final : public Element {
     double wa, wb;
     double incursion;
   };
+  // The force and the Jacobian contributions, each added through `add(which, row,
+  // col, value)` (which: 0 dfdq, 1 dfdv); want_q / want_v say which are wanted.
+  template <class Add>
+  Status accumulate(const Step& step, ConstVec q, ConstVec v, Vec force, bool want_q,
+                    bool want_v, Add&& add) const;
   // ct, st: cosine and sine of step.to.theta.
   Blade blade(const Step& step, double ct, double st, int j, ConstVec q) const;
 
