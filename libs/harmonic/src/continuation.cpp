@@ -155,7 +155,14 @@ HarmonicSummary continuation(HarmonicSystem& system, const HarmonicOptions& opti
 
   const Index dim = system.unknowns();
   double amp = options.amplitude_scale;
-  if (amp <= 0.0) amp = dim > 0 ? x.cwiseAbs().maxCoeff() : 0.0;
+  if (amp <= 0.0 && dim > 0) {
+    // The largest coefficient of the linear response at nine speeds over the range.
+    amp = x.cwiseAbs().maxCoeff();
+    for (int i = 1; i <= 8; ++i) {
+      const double w = from + (to - from) * i / 8.0;
+      if (w > 0.0) amp = std::max(amp, system.linear_start(w).cwiseAbs().maxCoeff());
+    }
+  }
   if (!(amp > 0.0)) amp = 1.0;
   const double kappa = range / amp;
 

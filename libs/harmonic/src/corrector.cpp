@@ -8,6 +8,7 @@
 #include <fftw3.h>
 
 #include <cmath>
+#include <vector>
 
 #include "rub/harmonic/version.hpp"
 
@@ -121,6 +122,17 @@ ceres::LinearSolverType choose_solver(const std::string& name, Index size) {
 
 CorrectorResult run(HarmonicSystem& system, double* parameters, Index size, HbCost* cost,
                     const HarmonicOptions& options) {
+  // A start where the residual cannot be evaluated (an element failure) is
+  // reported here rather than by Ceres' log.
+  {
+    std::vector<double> r(static_cast<size_t>(cost->num_residuals()));
+    const double* blocks[] = {parameters};
+    if (!cost->Evaluate(blocks, r.data(), nullptr)) {
+      CorrectorResult out;
+      out.message = "the residual cannot be evaluated at the start: " + system.message();
+      return out;
+    }
+  }
   ceres::Problem::Options po;
   po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   ceres::Problem problem(po);
@@ -128,7 +140,13 @@ CorrectorResult run(HarmonicSystem& system, double* parameters, Index size, HbCo
   RootReached root(&system, options);
   ceres::Solver::Options so;
   so.linear_solver_type = choose_solver(options.linear_solver, size);
-  so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  // Powell's dogleg takes the full Gauss-Newton (here: Newton) step whenever it
+  // lies in the trust region, so the corrector converges quadratically near a
+  // root; Levenberg-Marquardt's diagonal damping stalls on the arclength system,
+  // whose extra row is scaled unlike the HB rows.
+  so.trust_region_strategy_type = ceres::DOGLEG;
+  so.dogleg_type = ceres::TRADITIONAL_DOGLEG;
+  so.initial_trust_region_radius = 1e8;
   so.max_num_iterations = options.max_iterations;
   so.function_tolerance = 1e-16;
   so.gradient_tolerance = 1e-20;
@@ -187,8 +205,11 @@ CorrectorResult correct_arclength(HarmonicSystem& system, Eigen::VectorXd* x, do
   Eigen::VectorXd p(dim + 1);
   p.head(dim) = *x;
   p[dim] = *omega;
-  // Weight of the arclength row: a deviation of one step weighs like the force scale.
-  const double weight = (force_scale > 0.0 ? force_scale : 1.0) / step;
+  // Weight of the arclength row: force per unit of z, so that its round-off
+  // (eps |z|) weighs like the HB rows' own (eps x force scale); a heavier row
+  // would hide the HB residual below its round-off on short steps.
+  const double zsize = std::max(kappa * x->norm(), std::abs(*omega));
+  const double weight = (force_scale > 0.0 ? force_scale : 1.0) / std::max(zsize, 1e-300);
   HbCost cost(&system, 0.0, &tangent, &z_pred, kappa, weight);
   CorrectorResult out = run(system, p.data(), dim + 1, &cost, options);
   *x = p.head(dim);
@@ -205,7 +226,7 @@ CorrectorResult correct_arclength(HarmonicSystem& system, Eigen::VectorXd* x, do
   out.residual_scale = system.residual_scale();
   const bool root = out.residual_norm <= options.tolerance * out.residual_scale ||
                     out.residual_norm <= options.absolute_tolerance || dim == 0;
-  const bool on_plane = std::abs(g) <= std::max(options.tolerance, 1e-9) * step * 10.0;
+  const bool on_plane = std::abs(g) <= std::max(options.tolerance * step, 1e-14 * zsize);
   out.converged = root && on_plane;
   if (!out.converged)
     out.message = std::string(root ? "off the arclength plane" : "not a root") +

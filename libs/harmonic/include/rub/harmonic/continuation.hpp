@@ -4,7 +4,7 @@
 //
 // Continuation works in z = (kappa x, omega): kappa = |to - from| / a with a the
 // amplitude scale (options.amplitude_scale, or the largest coefficient of the
-// linear start), so the arclength step is in rad/s and a change of the
+// linear response sampled over the range), so the arclength step is in rad/s and a change of the
 // coefficients by a counts like crossing the whole speed range. Each step:
 //   1. tangent t: the null vector of [dr/dx / kappa, dr/domega], oriented along
 //      the previous tangent (the first along to - from);

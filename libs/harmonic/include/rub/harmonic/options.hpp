@@ -37,7 +37,8 @@ struct HarmonicOptions {
   int target_iterations = 5;        // the step grows when the corrector needs fewer
   double max_tangent_angle = 0.6;   // rad; a larger turn between two tangents halves the step
   double amplitude_scale = 0.0;     // m, weight of the coefficients in the arclength;
-                                    // 0: the largest coefficient of the linear start
+                                    // 0: the largest coefficient of the linear response
+                                    // at nine speeds over [from_omega, to_omega]
 
   // Stability of every point.
   std::string stability = "hill";       // hill | shooting | both | none
