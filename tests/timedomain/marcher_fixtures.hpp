@@ -52,40 +52,6 @@ inline MarcherOptions fixed(Scheme scheme, double h, double rho = 0.9) {
 
 inline const Scheme kSchemes[] = {Scheme::generalized_alpha, Scheme::hht, Scheme::newmark};
 
-// A gyroscopic pair on two rotation DOFs (a test element of the Element
-// contract): f = -omega G v with G = Ip [[0, 1], [-1, 0]], declared linear.
-class Gyroscopic final : public Element {
- public:
-  Gyroscopic(Index a, Index b, double ip) : dofs_{a, b}, ip_(ip) {}
-  std::span<const Index> dofs() const override { return dofs_; }
-  Traits traits() const override {
-    Traits t;
-    t.linear = true;
-    t.uses_velocity = true;
-    return t;
-  }
-  Status evaluate(const Step& step, ConstVec, ConstVec v, const History*, Vec force, Mat* dfdq,
-                  Mat* dfdv, History*) const override {
-    const double w = step.to.omega * ip_;
-    force[0] = -w * v[1];
-    force[1] = w * v[0];
-    if (dfdq) dfdq->setZero();
-    if (dfdv) *dfdv << 0.0, -w, w, 0.0;
-    return Status::ok;
-  }
-  bool linear_matrices(double omega, std::vector<Triplet>* c, std::vector<Triplet>*) const override {
-    if (c) {
-      c->emplace_back(dofs_[0], dofs_[1], omega * ip_);
-      c->emplace_back(dofs_[1], dofs_[0], -omega * ip_);
-    }
-    return true;
-  }
-
- private:
-  std::array<Index, 2> dofs_;
-  double ip_;
-};
-
 // A force-free element that asks for a shorter step whenever the step is longer
 // than `limit` (as an element does when a table or a cell would be skipped).
 class StepLimiter final : public Element {

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "marcher_fixtures.hpp"
+#include "rub/elements/gyroscopic.hpp"
 
 using namespace rub;
 using namespace rub::test;
@@ -229,7 +230,7 @@ TEST_CASE("speed-dependent matrices: exact residual with a stale factorisation")
   sk.omega0 = 0.0;
   sk.omega1 = 400.0;
   const LinearModel model = make_model(mm, k0, sk);
-  Gyroscopic gyro(0, 1, 0.8);
+  Gyroscopic gyro({.dof_rx = 0, .dof_ry = 1, .polar_inertia = 0.8});
   auto stop = make_gap_spring({.dof_a = 2, .gap = 2e-4, .stiffness = 1e6});
   auto force = make_harmonic_force({.dof = 0, .amplitude = 30.0, .order = 1.0});
   const std::vector<const Element*> elements{&gyro, stop.get(), force.get()};

@@ -83,25 +83,29 @@ Status StepSolver::evaluate_b(const Step& step, const Eigen::VectorXd& z,
         gi[s.zmap[static_cast<size_t>(i)]] += s.c_ref.row(i).dot(s.v) + s.k_ref.row(i).dot(s.q);
     }
     if (!jacobians) continue;
-    s.jac = s.dfdq;
-    if (want_v) s.jac += cv * s.dfdv;
-    if (s.kind == SlotKind::speed_linear) s.jac += s.k_ref + cv * s.c_ref;
-    if (!s.jac.allFinite()) {
-      if (message) *message = s.element->describe() + ": non-finite Jacobian";
-      return Status::retry;
-    }
-    s.active = (s.jac.array() != 0.0).any();
+    // The combined Jacobian is formed only for elements that are active now.
+    s.active = s.kind == SlotKind::speed_linear || (m > 0 && s.dfdq.array().abs().maxCoeff() != 0.0) ||
+               (want_v && s.dfdv.array().abs().maxCoeff() != 0.0);
+    s.jac_cv = want_v ? cv : 0.0;
   }
   return Status::ok;
 }
 
-void StepSolver::condensed_correction(const StepInput& in, const Factorization& s) {
+bool StepSolver::form_jacobian(ElementSlot& s) const {
+  s.jac = s.dfdq;
+  if (s.jac_cv != 0.0) s.jac += s.jac_cv * s.dfdv;
+  if (s.kind == SlotKind::speed_linear) s.jac += s.k_ref + s.jac_cv * s.c_ref;
+  return s.jac.allFinite();
+}
+
+bool StepSolver::condensed_correction(const StepInput& in, const Factorization& s) {
   const double w = 1.0 - in.c.af;
   const Eigen::MatrixXd& wb = s.wb();
   // Active DOFs: rows and columns of the non-zero Jacobian entries.
   active_.clear();
   for (ElementSlot& e : slots_) {
     if ((e.kind != SlotKind::nonlinear && e.kind != SlotKind::speed_linear) || !e.active) continue;
+    if (!form_jacobian(e)) return false;
     const Index m = e.size();
     for (Index i = 0; i < m; ++i) {
       if (!e.jac.row(i).any() && !e.jac.col(i).any()) continue;
@@ -115,7 +119,7 @@ void StepSolver::condensed_correction(const StepInput& in, const Factorization& 
   const Index na = static_cast<Index>(active_.size());
   if (na == 0) {
     dz_ = -r_;
-    return;
+    return true;
   }
   auto gaa = gaa_.topLeftCorner(na, na);
   gaa.setZero();
@@ -147,6 +151,7 @@ void StepSolver::condensed_correction(const StepInput& in, const Factorization& 
   dz_ = -r_;
   for (Index k = 0; k < na; ++k) dz_ += (w * u[k]) * wb.col(active_[static_cast<size_t>(k)]);
   for (Index zi : active_) apos_[static_cast<size_t>(zi)] = -1;
+  return dz_.allFinite();
 }
 
 StepResult StepSolver::solve_condensed(const StepInput& in, const Factorization& s) {
@@ -192,7 +197,7 @@ StepResult StepSolver::solve_condensed(const StepInput& in, const Factorization&
           break;
         }
         if (it >= in.max_iterations) break;
-        condensed_correction(in, s);
+        if (!condensed_correction(in, s)) break;
         z_ += dz_;
         ++res.iterations;
         if (!z_.allFinite()) break;
@@ -251,6 +256,12 @@ StepResult StepSolver::solve_full(const StepInput& in, Index dense_limit) {
     std::vector<Triplet> t;
     for (ElementSlot& e : slots_) {
       if (e.kind != SlotKind::nonlinear && e.kind != SlotKind::speed_linear) continue;
+      if (!e.active) continue;
+      if (!form_jacobian(e)) {
+        res.outcome = StepOutcome::retry;
+        res.message = e.element->describe() + ": non-finite Jacobian";
+        return res;
+      }
       for (Index i = 0; i < e.size(); ++i)
         for (Index j = 0; j < e.size(); ++j)
           if (e.jac(i, j) != 0.0)

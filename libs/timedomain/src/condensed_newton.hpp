@@ -84,7 +84,10 @@ class StepSolver {
   void residual_linear(const StepInput& in, const Eigen::VectorXd& x, Eigen::VectorXd& out);
   double weighted_max(const Eigen::VectorXd& d, const Eigen::VectorXd& x, double q_ref) const;
   // Small dense solve on the active DOFs: dz from r (see above).
-  void condensed_correction(const StepInput& in, const Factorization& s);
+  // False when the correction is not finite.
+  bool condensed_correction(const StepInput& in, const Factorization& s);
+  // slot.jac = dfdq + cv dfdv (+ the reference part); false when not finite.
+  bool form_jacobian(ElementSlot& s) const;
 
   const LinearPart& linear_;
   std::vector<ElementSlot>& slots_;

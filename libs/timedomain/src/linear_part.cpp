@@ -48,8 +48,9 @@ void localise(const std::vector<Triplet>& t, const std::vector<Index>& dofs, Eig
 
 }  // namespace
 
-LinearPart::LinearPart(const LinearModel& model, std::vector<ElementSlot>& slots)
-    : model_(model), n_(model.size()) {
+LinearPart::LinearPart(const LinearModel& model, std::vector<ElementSlot>& slots,
+                       Index dense_limit)
+    : model_(model), n_(model.size()), dense_(model.size() <= dense_limit) {
   std::vector<Triplet> c_fold, k_fold;
   // Speeds at which the linear elements are probed for speed dependence.
   constexpr double kProbe[] = {0.0, 377.0, 1234.5};
@@ -94,6 +95,10 @@ LinearPart::LinearPart(const LinearModel& model, std::vector<ElementSlot>& slots
   }
   c_const_.makeCompressed();
   k_const_.makeCompressed();
+  if (dense_) {
+    c_dense_ = Eigen::MatrixXd(c_const_);
+    k_dense_ = Eigen::MatrixXd(k_const_);
+  }
 
   // B: the union of the DOFs Newton iterates on, sorted.
   for (const ElementSlot& s : slots)
@@ -113,8 +118,13 @@ LinearPart::LinearPart(const LinearModel& model, std::vector<ElementSlot>& slots
 
 void LinearPart::constant_force(const Eigen::VectorXd& q, const Eigen::VectorXd& v, double omega,
                                 Eigen::VectorXd& out) const {
-  out.noalias() = c_const_ * v;
-  out.noalias() += k_const_ * q;
+  if (dense_) {
+    out.noalias() = c_dense_ * v;
+    out.noalias() += k_dense_ * q;
+  } else {
+    out.noalias() = c_const_ * v;
+    out.noalias() += k_const_ * q;
+  }
   if (model_.speed_dependent()) {
     const double fe = model_.modulus_factor(omega);
     const double s = model_.square_law_weight(omega);

@@ -43,6 +43,7 @@ struct ElementSlot {
   Eigen::VectorXd q, v, f;   // local scratch
   Eigen::VectorXd f_committed;  // local force of the last accepted state
   Eigen::MatrixXd dfdq, dfdv, jac;  // jac = d g / d z (see condensed_newton.hpp)
+  double jac_cv = 0.0;              // the dfdv factor of jac at the latest evaluation
   Eigen::MatrixXd c_ref, k_ref;     // speed_linear: local matrices at omega_ref
   bool active = false;              // Jacobian non-zero at the latest evaluation
   bool active_committed = false;    // ... at the last accepted state
@@ -54,7 +55,9 @@ class LinearPart {
  public:
   // Classifies the elements (filling slots[i].kind, zmap) and folds the
   // speed-independent linear ones.
-  LinearPart(const LinearModel& model, std::vector<ElementSlot>& slots);
+  // Models up to dense_limit DOFs keep dense copies of the constant matrices for
+  // the products of every step.
+  LinearPart(const LinearModel& model, std::vector<ElementSlot>& slots, Index dense_limit);
 
   Index size() const { return n_; }
   Index nb() const { return static_cast<Index>(b_dofs_.size()); }
@@ -90,6 +93,8 @@ class LinearPart {
   Index n_ = 0;
   std::vector<Index> b_dofs_;
   SparseMatrix c_const_, k_const_;  // folded elements (+ the model's K when constant)
+  bool dense_ = false;              // small model: the constant matrices also dense
+  Eigen::MatrixXd c_dense_, k_dense_;
   SparseMatrix dk_;                 // K1 - K0 when the model is speed dependent
   SparseMatrix c_ref_, k_ref_;      // everything at omega_ref, for S
   bool speed_dependent_ = false;

@@ -34,7 +34,7 @@ struct Marcher::Impl {
       RUB_DEMAND(elements[i] != nullptr, "null element given to the marcher");
       slots[i].element = elements[i];
     }
-    linear = std::make_unique<detail::LinearPart>(model, slots);
+    linear = std::make_unique<detail::LinearPart>(model, slots, opt.dense_limit);
     for (ElementSlot& e : slots) {
       const Index m = e.size();
       e.q.setZero(m);

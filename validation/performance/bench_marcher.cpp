@@ -1,0 +1,190 @@
+// Benchmark of the time marcher on a case of the paper's size and shape (the
+// twelve-blade rotor and casing ramp of Figs 9-12: a 102-DOF model, a 5 s speed
+// ramp over ~270 revolutions, ~6 minutes on a 2.2 GHz PC):
+//   model     data/models/paper_rotor: a 13-node beam shaft with a disk and a
+//             24-node flexible casing ring, 100 DOFs (generate_paper_rotor.cpp)
+//   elements  Rayleigh damping, the disk's gyroscopic couple, an unbalance, and an
+//             annular snub of 12 virtual blades against the flexible ring with a
+//             casing ramp (a local incursion) and Coulomb friction
+//   speed     a ramp 40 -> 68 Hz over 5 s (270 revolutions), through the rotor's
+//             first critical speed
+// Runs the marcher with the condensed Newton and again with the full Newton
+// (complete tangent factorised every iteration), prints wall time, steps,
+// rejections, Newton iterations per step, factorisations and their ratio, and
+// the difference between the two runs' responses. Never asserts timings; exits
+// non-zero only when a run fails or the two runs disagree physically.
+// Usage: bench_marcher [duration_s]   (default 5)
+
+#include <chrono>
+#include <ctime>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "rub/elements/annular_snub.hpp"
+#include "rub/elements/damping.hpp"
+#include "rub/elements/gyroscopic.hpp"
+#include "rub/elements/loads.hpp"
+#include "rub/elements/schedule.hpp"
+#include "rub/model/modal.hpp"
+#include "rub/model/model_files.hpp"
+#include "rub/timedomain/marcher.hpp"
+
+using namespace rub;
+using std::numbers::pi;
+
+namespace {
+
+Index dof(const LinearModel& m, const std::string& label) {
+  const auto i = m.dofs().find(label);
+  if (!i) {
+    std::fprintf(stderr, "bench_marcher: no DOF %s in the model\n", label.c_str());
+    std::exit(2);
+  }
+  return *i;
+}
+
+struct Run {
+  MarcherSummary summary;
+  double peak_disk = 0.0;      // largest |disk radial displacement|, m
+  double peak_casing = 0.0;    // largest casing node radial displacement, m
+  std::vector<double> disk_x;  // disk.x sampled every 10 ms
+  double cpu_s = 0.0;          // processor time of the run (the machine may be shared)
+};
+
+Run run(const LinearModel& model, const std::vector<const Element*>& elements,
+        const SpeedSchedule& schedule, const MarcherOptions& options, double duration) {
+  Marcher marcher(model, elements, schedule, options);
+  marcher.set_state(0.0, Eigen::VectorXd::Zero(model.size()), Eigen::VectorXd::Zero(model.size()));
+  const Index dx = dof(model, "disk.x"), dy = dof(model, "disk.y");
+  const Index c0 = dof(model, "c01.x");
+  Run r;
+  double next_sample = 0.0;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
+  r.summary = marcher.advance_to(duration, [&](const MarchPoint& from, const MarchPoint& to) {
+    const Eigen::VectorXd& q = *to.q;
+    r.peak_disk = std::max(r.peak_disk, std::hypot(q[dx], q[dy]));
+    for (Index i = 0; i < 24; ++i)
+      r.peak_casing = std::max(r.peak_casing, std::hypot(q[c0 + 2 * i], q[c0 + 2 * i + 1]));
+    // Linear interpolation within the step at the sampling instants.
+    while (next_sample <= to.instant.t) {
+      const double s = (next_sample - from.instant.t) / (to.instant.t - from.instant.t);
+      r.disk_x.push_back((1.0 - s) * (*from.q)[dx] + s * q[dx]);
+      next_sample += 0.01;
+    }
+  });
+  r.summary.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.cpu_s = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  return r;
+}
+
+void report(const char* name, const Run& r) {
+  const MarcherSummary& s = r.summary;
+  std::printf("%-17s %-5s wall %7.3f s  cpu %7.3f s  steps %7ld  rejected %6ld  Newton/step %5.2f  "
+              "factorisations %7ld  contact events %6ld\n",
+              name, s.status.c_str(), s.wall_time_s, r.cpu_s, s.steps, s.rejected_steps,
+              s.steps ? double(s.newton_iterations) / double(s.steps) : 0.0, s.factorizations,
+              s.contact_events);
+  if (!s.message.empty()) std::printf("%-18s %s\n", "", s.message.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const double duration = argc > 1 ? std::atof(argv[1]) : 5.0;
+  const std::string dir = RUB_PAPER_ROTOR_DIR;
+  ModelFiles files;
+  files.mass = dir + "/M.mtx";
+  files.stiffness = dir + "/K.mtx";
+  files.dofs = dir + "/dofs.csv";
+  const LinearModel model = read_model(files);
+  const Modes modes = modal_analysis(model, {});
+  std::printf("model: %ld DOFs (%s); natural frequencies (Hz):", long(model.size()), dir.c_str());
+  for (int i = 0; i < 8; ++i) std::printf(" %.1f", modes.frequency_hz[i]);
+  std::printf(" ... %.0f\n", modes.frequency_hz[model.size() - 1]);
+
+  // Elements.
+  auto damping = make_rayleigh_damping({.alpha = 2.0, .beta = 2.0e-5}, model);
+  auto gyro = make_gyroscopic(
+      {.dof_rx = dof(model, "disk.rx"), .dof_ry = dof(model, "disk.ry"), .polar_inertia = 0.6});
+  auto unbalance = make_unbalance(
+      {.dof_x = dof(model, "disk.x"), .dof_y = dof(model, "disk.y"), .me = 2.0e-4});
+  AnnularSnubParams snub;
+  snub.rotor_x = dof(model, "disk.x");
+  snub.rotor_y = dof(model, "disk.y");
+  snub.blades = 12;
+  snub.stiffness = 2.0e6;
+  snub.clearance = 5.0e-4;
+  snub.friction = 0.15;
+  CasingProfileParams ramp;
+  ramp.kind = ProfileKind::ramp;
+  ramp.angle = 0.0;
+  ramp.width = 0.35;   // rad: rises over 20 degrees
+  ramp.height = 6.0e-4;  // m: 0.1 mm past the clearance at its top
+  ramp.fall = 0.05;
+  snub.profiles.push_back(ramp);
+  for (int i = 0; i < 24; ++i) {
+    char name[16];
+    std::snprintf(name, sizeof name, "c%02d", i + 1);
+    snub.ring_x.push_back(dof(model, std::string(name) + ".x"));
+    snub.ring_y.push_back(dof(model, std::string(name) + ".y"));
+    snub.ring_angles.push_back(2.0 * pi * i / 24.0);
+  }
+  auto annular = make_annular_snub(snub);
+  const std::vector<const Element*> elements{damping.get(), gyro.get(), unbalance.get(),
+                                             annular.get()};
+  const auto schedule = ramp_speed(2.0 * pi * 40.0, 2.0 * pi * 68.0, 5.0);
+  const double revolutions = schedule->at(duration).theta / (2.0 * pi);
+  std::printf("case: 12 blades, casing ramp, friction 0.15, speed ramp 40 -> 68 Hz, %.2f s "
+              "simulated, %.0f revolutions\n",
+              duration, revolutions);
+
+  bool skip_full = false;
+  MarcherOptions options;
+  options.scheme = Scheme::generalized_alpha;
+  options.rho_inf = 0.8;
+  options.tolerance = 1e-4;
+  options.dt_max = 2e-4;
+  options.dt_min = 1e-9;
+  options.newton_tolerance = 1e-8;
+  options.displacement_scale = 1e-5;  // m: absolute error floor, 2 % of the clearance
+  if (const char* e = std::getenv("BENCH_TOL")) options.tolerance = std::atof(e);
+  if (const char* e = std::getenv("BENCH_RHO")) options.rho_inf = std::atof(e);
+  if (const char* e = std::getenv("BENCH_DTMAX")) options.dt_max = std::atof(e);
+  if (const char* e = std::getenv("BENCH_DTEVENT")) options.dt_event = std::atof(e);
+  if (const char* e = std::getenv("BENCH_QUIET")) options.quiet_steps = std::atoi(e);
+  if (std::getenv("BENCH_SKIPFULL")) skip_full = true;
+  std::printf("options: generalised-alpha rho_inf %.2f, tolerance %.0e, dt_max %.0e s, "
+              "dt_event %.0e s\n",
+              options.rho_inf, options.tolerance, options.dt_max, options.dt_max / 8);
+
+  const Run condensed = run(model, elements, *schedule, options, duration);
+  report("condensed Newton", condensed);
+  MarcherOptions full_options = options;
+  full_options.condensed_newton = false;
+  const Run full = skip_full ? condensed : run(model, elements, *schedule, full_options, duration);
+  report("full Newton", full);
+
+  std::printf("ratio full / condensed: wall time %.1f, cpu time %.1f, factorisations %.1f\n",
+              full.summary.wall_time_s / condensed.summary.wall_time_s, full.cpu_s / condensed.cpu_s,
+              double(full.summary.factorizations) / double(condensed.summary.factorizations));
+  double diff = 0.0, scale = 0.0;
+  for (size_t i = 0; i < std::min(condensed.disk_x.size(), full.disk_x.size()); ++i) {
+    diff = std::max(diff, std::abs(condensed.disk_x[i] - full.disk_x[i]));
+    scale = std::max(scale, std::abs(condensed.disk_x[i]));
+  }
+  std::printf("response: peak disk radial %.4e m (full %.4e), peak casing radial %.4e m; "
+              "disk.x at 10 ms samples differs by %.2e m (%.2e of its peak)\n",
+              condensed.peak_disk, full.peak_disk, condensed.peak_casing, diff,
+              scale > 0 ? diff / scale : 0.0);
+  std::printf("paper: ~6 minutes for a 102-DOF 5 s run; target here < 1 s on one core\n");
+  const bool ok = condensed.summary.ok() && full.summary.ok() &&
+                  std::abs(condensed.peak_disk - full.peak_disk) <= 0.05 * condensed.peak_disk;
+  return ok ? 0 : 1;
+}
