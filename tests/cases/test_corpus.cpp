@@ -7,7 +7,7 @@
 //   # <what is wrong>
 //   # expect: <fragment of the message>
 //   # where: <file[:line]>, e.g. 07_unknown_key.toml:14 or truncated_K.mtx:5
-//   # args: <extra arguments>         (optional)
+//   # args: <extra arguments>         (optional; {dir} is the corpus folder)
 //   # case: <case path to pass instead of this file>  (optional)
 #include <doctest/doctest.h>
 
@@ -54,7 +54,12 @@ Entry parse(const fs::path& file) {
     if (auto v = value("args")) {
       std::istringstream s(*v);
       std::string a;
-      while (s >> a) e.args.push_back(a);
+      while (s >> a) {
+        // {dir} stands for the corpus folder (paths in arguments are not relative to it).
+        for (size_t at = a.find("{dir}"); at != std::string::npos; at = a.find("{dir}"))
+          a.replace(at, 5, file.parent_path().string());
+        e.args.push_back(a);
+      }
     }
   }
   return e;

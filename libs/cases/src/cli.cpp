@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "rub/cases/case.hpp"
+#include "rub/cases/point_file.hpp"
 #include "rub/cases/transient_job.hpp"
 #include "rub/cases/version.hpp"
 #include "rub/model/error.hpp"
@@ -73,6 +74,12 @@ int run(App app, const po::variables_map& vm, const std::vector<std::string>& se
     load.output_dir = vm["output"].as<std::string>();
   }
   const Case c = load_case(vm["case"].as<std::string>(), load);
+  if (vm.count("seed")) {
+    // Check the seed against the model now, so that --check reports it too.
+    const std::filesystem::path seed = vm["seed"].as<std::string>();
+    Eigen::VectorXd q, v;
+    seed_state(read_point_file(seed), c.model->dofs(), seed, &q, &v);
+  }
 
   if (vm.count("check")) {
     std::cout << c.resolved;
