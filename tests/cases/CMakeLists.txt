@@ -11,3 +11,9 @@ rub_add_test(test_corpus SOURCES test_corpus.cpp LIBS rub::cases)
 target_compile_definitions(test_corpus PRIVATE RUB_RUBTM="$<TARGET_FILE:rubtm>"
                                                RUB_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/corpus")
 add_dependencies(test_corpus rubtm)
+
+# The transient job (needs the marcher); includes the private history writer header.
+rub_add_test(test_transient_job SOURCES test_transient_job.cpp LIBS rub::cases util TIMEOUT 300)
+target_include_directories(test_transient_job PRIVATE ${PROJECT_SOURCE_DIR}/libs/cases/src)
+target_compile_definitions(test_transient_job PRIVATE RUB_RUBTM="$<TARGET_FILE:rubtm>")
+add_dependencies(test_transient_job rubtm)
