@@ -184,6 +184,13 @@ TEST_CASE("wrong types and out-of-range values name the key and the constraint")
   CHECK(error_of(kBase + "dt_min = 1.0\n").find("dt_min = 1.0: must be <= dt_max") !=
         std::string::npos);
   CHECK(error_of(kBase + "adaptive = 1\n").find("expected true or false") != std::string::npos);
+  // Constraints checked by MarcherOptions::validate() are located at their key too.
+  CHECK(error_of(kBase + "scheme = \"hht\"\nrho_inf = 0.3\n")
+            .find("case.toml:20:1: [timedomain] rho_inf = 0.3: must be in [0.5, 1] for the hht") !=
+        std::string::npos);
+  CHECK(error_of(kBase + "newton_tolerance = 2.0\n").find("case.toml:19:1: [timedomain] newton_tolerance") !=
+        std::string::npos);
+  CHECK(error_of(kBase + "quiet_steps = 0\n").find("quiet_steps = 0: must be >= 1") != std::string::npos);
   std::string neg = kBase;
   neg.replace(neg.find("clearance = 1.0e-4"), 18, "clearance = -1.0e-4");
   const std::string m = error_of(neg);

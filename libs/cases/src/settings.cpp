@@ -49,6 +49,15 @@ void bind_timedomain(const TomlParams& p, CasePurpose purpose, MarcherOptions* o
   o->condensed_newton = p.boolean_or("condensed_newton", o->condensed_newton);
   o->max_newton_iterations = at_least(
       p, "max_newton_iterations", p.integer_or("max_newton_iterations", o->max_newton_iterations), 1);
+  // Tuning; the marcher's validate() checks the ranges.
+  o->newton_tolerance = p.number_or("newton_tolerance", o->newton_tolerance);
+  o->displacement_scale = p.number_or("displacement_scale", o->displacement_scale);
+  o->dt_event = p.number_or("dt_event", o->dt_event);
+  o->force_change = p.number_or("force_change", o->force_change);
+  o->quiet_steps = at_least(p, "quiet_steps", p.integer_or("quiet_steps", o->quiet_steps), 1);
+  o->omega_refresh = p.number_or("omega_refresh", o->omega_refresh);
+  o->cache_size = at_least(p, "cache_size", p.integer_or("cache_size", o->cache_size), 1);
+  o->dense_limit = at_least(p, "dense_limit", p.integer_or("dense_limit", static_cast<long>(o->dense_limit)), 0);
   *duration = 0.0;
   if (purpose == CasePurpose::transient || p.has("duration")) {
     *duration = p.number("duration");
@@ -57,7 +66,14 @@ void bind_timedomain(const TomlParams& p, CasePurpose purpose, MarcherOptions* o
   try {
     o->validate();
   } catch (const InputError& e) {
-    throw p.table_error(e.what());
+    // "[timedomain] key = value: what": locate the key.
+    const std::string m = e.what();
+    const std::string prefix = "[timedomain] ";
+    if (m.rfind(prefix, 0) == 0) {
+      const std::string key = m.substr(prefix.size(), m.find(' ', prefix.size()) - prefix.size());
+      throw InputError(p.locate(key) + ": " + m);
+    }
+    throw p.table_error(m);
   }
 }
 

@@ -60,6 +60,7 @@ void write_summary(const Case& c, const MarcherSummary& s, double wall, long row
         << "  \"rejected_steps\": " << s.rejected_steps << ",\n"
         << "  \"newton_iterations\": " << s.newton_iterations << ",\n"
         << "  \"factorizations\": " << s.factorizations << ",\n"
+        << "  \"contact_events\": " << s.contact_events << ",\n"
         << "  \"t_end\": " << json_number(s.t_end) << ",\n"
         << "  \"duration\": " << json_number(c.duration) << ",\n"
         << "  \"history_rows\": " << rows << ",\n"
