@@ -8,12 +8,13 @@
 //             casing ramp (a local incursion) and Coulomb friction
 //   speed     a ramp 40 -> 68 Hz over 5 s (270 revolutions), through the rotor's
 //             first critical speed
-// Runs the marcher with the condensed Newton and again with the full Newton
-// (complete tangent factorised every iteration), prints wall time, steps,
-// rejections, Newton iterations per step, factorisations and their ratio, and
-// the difference between the two runs' responses. Never asserts timings; exits
-// non-zero only when a run fails or the two runs disagree physically.
-// Usage: bench_marcher [duration_s]   (default 5)
+// Runs a tight-tolerance reference, then the benchmark settings with the
+// condensed Newton and again with the full Newton (complete tangent factorised
+// every iteration); prints wall and processor time, steps, rejections, Newton
+// iterations per step, factorisations, the ratios, and the responses' deviation
+// from the reference. Never asserts timings; exits non-zero only when a run
+// fails or the benchmark run's peak response is more than 5 % off the reference.
+// Usage: bench_marcher [duration_s]   (default 5; BENCH_SKIP_FULL=1 skips the full Newton run)
 
 #include <chrono>
 #include <ctime>
@@ -145,46 +146,73 @@ int main(int argc, char** argv) {
               "simulated, %.0f revolutions\n",
               duration, revolutions);
 
-  bool skip_full = false;
+  // Benchmark settings: tolerance 1e-3 on displacement with a 10 micron
+  // absolute floor (2 % of the clearance), contact onsets located to 50 us.
   MarcherOptions options;
   options.scheme = Scheme::generalized_alpha;
   options.rho_inf = 0.8;
-  options.tolerance = 1e-4;
+  options.tolerance = 1e-3;
+  options.displacement_scale = 1e-5;
   options.dt_max = 2e-4;
+  options.dt_event = 5e-5;
   options.dt_min = 1e-9;
   options.newton_tolerance = 1e-8;
-  options.displacement_scale = 1e-5;  // m: absolute error floor, 2 % of the clearance
-  if (const char* e = std::getenv("BENCH_TOL")) options.tolerance = std::atof(e);
-  if (const char* e = std::getenv("BENCH_RHO")) options.rho_inf = std::atof(e);
-  if (const char* e = std::getenv("BENCH_DTMAX")) options.dt_max = std::atof(e);
-  if (const char* e = std::getenv("BENCH_DTEVENT")) options.dt_event = std::atof(e);
-  if (const char* e = std::getenv("BENCH_QUIET")) options.quiet_steps = std::atoi(e);
-  if (std::getenv("BENCH_SKIPFULL")) skip_full = true;
-  std::printf("options: generalised-alpha rho_inf %.2f, tolerance %.0e, dt_max %.0e s, "
-              "dt_event %.0e s\n",
-              options.rho_inf, options.tolerance, options.dt_max, options.dt_max / 8);
+  // The reference: 100 times tighter, contact onsets to 6 us.
+  MarcherOptions reference_options = options;
+  reference_options.tolerance = 1e-5;
+  reference_options.dt_max = 1e-4;
+  reference_options.dt_event = 6.25e-6;
+  const bool skip_full = std::getenv("BENCH_SKIP_FULL") != nullptr;
+  std::printf("options: generalised-alpha rho_inf %.2f, tolerance %.0e (floor %.0e m), dt_max "
+              "%.0e s, dt_event %.0e s; reference: tolerance %.0e, dt_max %.0e s, dt_event %.2e s\n",
+              options.rho_inf, options.tolerance, options.displacement_scale, options.dt_max,
+              options.dt_event, reference_options.tolerance, reference_options.dt_max,
+              reference_options.dt_event);
 
+  const Run reference = run(model, elements, *schedule, reference_options, duration);
+  report("reference", reference);
   const Run condensed = run(model, elements, *schedule, options, duration);
   report("condensed Newton", condensed);
   MarcherOptions full_options = options;
   full_options.condensed_newton = false;
   const Run full = skip_full ? condensed : run(model, elements, *schedule, full_options, duration);
-  report("full Newton", full);
+  if (!skip_full) report("full Newton", full);
 
-  std::printf("ratio full / condensed: wall time %.1f, cpu time %.1f, factorisations %.1f\n",
-              full.summary.wall_time_s / condensed.summary.wall_time_s, full.cpu_s / condensed.cpu_s,
-              double(full.summary.factorizations) / double(condensed.summary.factorizations));
+  if (!skip_full)
+    std::printf("ratio full / condensed: wall time %.1f, cpu time %.1f, factorisations %.0f\n",
+                full.summary.wall_time_s / condensed.summary.wall_time_s,
+                full.cpu_s / condensed.cpu_s,
+                double(full.summary.factorizations) / double(condensed.summary.factorizations));
+  // Accuracy: against the reference, disk.x every 10 ms and the peaks.
+  auto deviation = [&](const Run& r) {
+    double diff = 0.0, scale = 0.0;
+    for (size_t i = 0; i < std::min(r.disk_x.size(), reference.disk_x.size()); ++i) {
+      diff = std::max(diff, std::abs(r.disk_x[i] - reference.disk_x[i]));
+      scale = std::max(scale, std::abs(reference.disk_x[i]));
+    }
+    return scale > 0.0 ? diff / scale : 0.0;
+  };
+  std::printf("reference response: peak disk radial %.4e m, peak casing radial %.4e m\n",
+              reference.peak_disk, reference.peak_casing);
+  for (const auto& [name, r] : {std::pair<const char*, const Run*>{"condensed", &condensed},
+                                {"full", &full}}) {
+    if (skip_full && r == &full) continue;
+    std::printf("%-9s vs reference: peak disk radial %+.2f %%, peak casing radial %+.2f %%, "
+                "disk.x (10 ms samples) within %.2f %% of its peak\n",
+                name, 100.0 * (r->peak_disk / reference.peak_disk - 1.0),
+                100.0 * (r->peak_casing / reference.peak_casing - 1.0), 100.0 * deviation(*r));
+  }
   double diff = 0.0, scale = 0.0;
   for (size_t i = 0; i < std::min(condensed.disk_x.size(), full.disk_x.size()); ++i) {
     diff = std::max(diff, std::abs(condensed.disk_x[i] - full.disk_x[i]));
     scale = std::max(scale, std::abs(condensed.disk_x[i]));
   }
-  std::printf("response: peak disk radial %.4e m (full %.4e), peak casing radial %.4e m; "
-              "disk.x at 10 ms samples differs by %.2e m (%.2e of its peak)\n",
-              condensed.peak_disk, full.peak_disk, condensed.peak_casing, diff,
-              scale > 0 ? diff / scale : 0.0);
+  if (!skip_full)
+    std::printf("condensed vs full Newton: disk.x (10 ms samples) differs by %.2e m (%.2e of its "
+                "peak)\n",
+                diff, scale > 0 ? diff / scale : 0.0);
   std::printf("paper: ~6 minutes for a 102-DOF 5 s run; target here < 1 s on one core\n");
-  const bool ok = condensed.summary.ok() && full.summary.ok() &&
-                  std::abs(condensed.peak_disk - full.peak_disk) <= 0.05 * condensed.peak_disk;
+  const bool ok = reference.summary.ok() && condensed.summary.ok() && full.summary.ok() &&
+                  std::abs(condensed.peak_disk - reference.peak_disk) <= 0.05 * reference.peak_disk;
   return ok ? 0 : 1;
 }

@@ -43,6 +43,10 @@ void StepSolver::residual_linear(const StepInput& in, const Eigen::VectorXd& x,
   out.noalias() = linear_.mass() * acc_;
   // Linear forces at n+1-af.
   linear_.constant_force(x, vel_, in.step.to.omega, tmp_);
+  if (&x == &qa_) {
+    lc_qa_ = tmp_;
+    lc_qa_valid_ = true;
+  }
   linear_.add_reference_force(slots_, x, vel_, tmp_);
   out += (1.0 - c.af) * (tmp_ - *in.p) + c.af * (*in.l_committed - *in.f_committed);
 }
@@ -160,11 +164,12 @@ StepResult StepSolver::solve_condensed(const StepInput& in, const Factorization&
   const double w = 1.0 - in.c.af;
   const double cv = in.c.gamma / (in.c.beta * in.h);
   const auto& b = linear_.b_dofs();
-  x_ = qa_;
+  lc_qa_valid_ = false;
   const bool exact =
       !linear_.model_speed_dependent() || in.step.to.omega == linear_.omega_ref();
   for (int pass = 0; pass < in.max_passes; ++pass) {
-    residual_linear(in, x_, r_full_);
+    residual_linear(in, pass == 0 ? qa_ : x_, r_full_);
+    if (pass == 0) x_ = qa_;
     s.solve(r_full_, y_);
     xl_ = x_ - y_;
     if (nb_ > 0) {
@@ -294,6 +299,19 @@ StepResult StepSolver::solve_full(const StepInput& in, Index dense_limit) {
   res.message = "full Newton did not converge in " + std::to_string(in.max_iterations) +
                 " iterations";
   return res;
+}
+
+void StepSolver::linear_force_at_solution(const StepInput& in, const Factorization& s,
+                                          Eigen::VectorXd& out) {
+  const bool exact = !linear_.model_speed_dependent();
+  if (exact && lc_qa_valid_ && s.force_derivative.size() > 0) {
+    tmp_ = x_ - qa_;
+    out = lc_qa_;
+    out.noalias() += s.force_derivative * tmp_;
+    return;
+  }
+  velocity(in, x_, vel_);
+  linear_.constant_force(x_, vel_, in.step.to.omega, out);
 }
 
 const Eigen::VectorXd& StepSolver::residual_at_solution(const StepInput& in) {

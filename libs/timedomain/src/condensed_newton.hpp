@@ -69,6 +69,10 @@ class StepSolver {
   // After a converged solve: the step end x, and the B-space forces g at x.
   const Eigen::VectorXd& x() const { return x_; }
   const Eigen::VectorXd& g() const { return g_; }
+  // The constant linear force C_c v + K_c q (+ the model's speed-dependent
+  // stiffness) at the solution of solve_condensed: one product with the
+  // factorisation's force_derivative when it has one, else computed afresh.
+  void linear_force_at_solution(const StepInput& in, const Factorization& s, Eigen::VectorXd& out);
   // The exact residual R(x) at the solution (for tests), in force units.
   const Eigen::VectorXd& residual_at_solution(const StepInput& in);
 
@@ -93,6 +97,8 @@ class StepSolver {
   std::vector<ElementSlot>& slots_;
   Index n_, nb_;
   Eigen::VectorXd qa_, vt_, x_, xl_, r_full_, y_, vel_, acc_, tmp_;
+  Eigen::VectorXd lc_qa_;  // C_c vt + K_c qa (the first pass's linear force at x = qa)
+  bool lc_qa_valid_ = false;
   Eigen::VectorXd z_, zl_, vb_, g_, r_, dz_, xb_;
   std::vector<Index> active_, apos_;
   Eigen::MatrixXd gaa_, taa_;

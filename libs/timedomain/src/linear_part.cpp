@@ -185,6 +185,11 @@ SparseMatrix LinearPart::effective(double cm, double cc, double ck) const {
   return s;
 }
 
+Eigen::MatrixXd LinearPart::force_derivative(double cv) const {
+  if (!dense_ || model_.speed_dependent()) return {};
+  return k_dense_ + cv * c_dense_;
+}
+
 SparseMatrix LinearPart::stiffness_defect(double omega) const {
   if (!model_.speed_dependent()) return SparseMatrix(n_, n_);
   return model_.stiffness_at(omega) - model_.stiffness_at(omega_ref_);
@@ -259,6 +264,7 @@ const Factorization* FactorCache::get(double h, const SchemeCoefficients& c,
                                            linear.size() <= dense_limit, linear.symmetric(),
                                            linear.b_dofs());
   ++*factorizations;
+  f->force_derivative = linear.force_derivative(c.gamma / (c.beta * h));
   f->h = h;
   f->generation = linear.generation();
   f->last_used = clock_;

@@ -87,6 +87,10 @@ class LinearPart {
   // model is not speed dependent).
   SparseMatrix stiffness_defect(double omega) const;
   bool symmetric() const { return symmetric_; }
+  // Dense K_c + cv C_c, for updating the constant linear force along x with
+  // v = vt + cv (x - qa) by one product (dense models, speed-independent
+  // stiffness only; empty otherwise).
+  Eigen::MatrixXd force_derivative(double cv) const;
 
  private:
   const LinearModel& model_;
@@ -112,6 +116,8 @@ class Factorization {
   void solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& out) const;
   const Eigen::MatrixXd& w() const { return w_; }    // n x nb
   const Eigen::MatrixXd& wb() const { return wb_; }  // nb x nb
+  // d(C_c v + K_c q)/dx along the step (LinearPart::force_derivative); may be empty.
+  Eigen::MatrixXd force_derivative;
 
   double h = 0.0;
   long generation = -1;

@@ -149,10 +149,26 @@ struct Marcher::Impl {
     return s;
   }
 
+  // The weighted norm of the error estimate e at the step end x: the
+  // root-mean-square (or with max_norm_error the largest) of
+  // e_i / (tolerance (|x_i| + q_ref)).
+  double error_norm(const Eigen::VectorXd& e, const Eigen::VectorXd& x, double qref) const {
+    double sum = 0.0, largest = 0.0;
+    for (Index i = 0; i < x.size(); ++i) {
+      const double r = std::abs(e[i]) / std::max(opt.tolerance * (std::abs(x[i]) + qref), 1e-300);
+      sum += r * r;
+      largest = std::max(largest, r);
+    }
+    return opt.max_norm_error ? largest : std::sqrt(sum / static_cast<double>(x.size()));
+  }
+
   MarcherSummary advance_to(double t_end, const StepObserver& on_step,
                             const std::atomic<bool>* stop);
+  // Commits the solved step; factor: the factorisation it used (null: full Newton),
+  // input: the step's input.
   void accept(const Step& step, double t_next, int new_events, bool quiet,
-              const Eigen::VectorXd& q1, const Eigen::VectorXd& v1, const Eigen::VectorXd& a1);
+              const Eigen::VectorXd& q1, const Eigen::VectorXd& v1, const Eigen::VectorXd& a1,
+              const detail::Factorization* factor, const detail::StepInput& input);
 
   const LinearModel& model;
   const SpeedSchedule& schedule;
@@ -179,7 +195,8 @@ struct Marcher::Impl {
 
 void Marcher::Impl::accept(const Step& step, double t_next, int new_events, bool quiet,
                            const Eigen::VectorXd& qn, const Eigen::VectorXd& vn,
-                           const Eigen::VectorXd& an) {
+                           const Eigen::VectorXd& an, const detail::Factorization* factor,
+                           const detail::StepInput& input) {
   q_prev.swap(q);
   v_prev.swap(v);
   a_prev.swap(a);
@@ -195,7 +212,10 @@ void Marcher::Impl::accept(const Step& step, double t_next, int new_events, bool
     e.peak_force = std::max(e.peak_force, e.f.lpNorm<Eigen::Infinity>());
   }
   element_forces(p_next, f_c);
-  linear->constant_force(q, v, step.to.omega, l_c);
+  if (factor)
+    solver->linear_force_at_solution(input, *factor, l_c);
+  else
+    linear->constant_force(q, v, step.to.omega, l_c);
   g_c = solver->g();
   peak_q = std::max(peak_q, q.lpNorm<Eigen::Infinity>());
   ++steps;
@@ -237,13 +257,14 @@ MarcherSummary Marcher::Impl::advance_to(double t_end, const StepObserver& on_st
     std::string message;
     const Status load_status = loads(step, p_next, &message);
     detail::StepResult r;
+    const detail::Factorization* factor = nullptr;
     if (load_status == Status::fatal) return finish("element failure", message);
     if (load_status == Status::retry) {
       r.outcome = detail::StepOutcome::retry;
     } else if (opt.condensed_newton) {
-      const detail::Factorization* s = cache.get(h, coef, *linear, opt.dense_limit, &factorizations);
-      if (s) {
-        r = solver->solve_condensed(in, *s);
+      factor = cache.get(h, coef, *linear, opt.dense_limit, &factorizations);
+      if (factor) {
+        r = solver->solve_condensed(in, *factor);
       } else {
         r.outcome = detail::StepOutcome::no_convergence;
         r.message = "singular effective matrix";
@@ -281,11 +302,8 @@ MarcherSummary Marcher::Impl::advance_to(double t_end, const StepObserver& on_st
     if (!opt.adaptive) e_trial = (ca_scale * h * h) * (a1 - a);
     if (opt.adaptive) {
       const double qref = std::max({opt.displacement_scale, peak_q, x.lpNorm<Eigen::Infinity>()});
-      double err = 0.0;
       e_trial = (ca_scale * h * h) * (a1 - a);
-      for (Index i = 0; i < x.size(); ++i)
-        err = std::max(err, std::abs(e_trial[i]) /
-                                std::max(opt.tolerance * (std::abs(x[i]) + qref), 1e-300));
+      const double err = error_norm(e_trial, x, qref);
       using Limit = detail::StepController::Limit;
       bool ok = true;
       Limit why = Limit::error;
@@ -311,7 +329,7 @@ MarcherSummary Marcher::Impl::advance_to(double t_end, const StepObserver& on_st
     q1 = x;
     err_vec.swap(e_trial);
     const Instant from = instant;
-    accept(step, t_next, new_events, quiet, q1, v1, a1);
+    accept(step, t_next, new_events, quiet, q1, v1, a1, factor, in);
     if (on_step) on_step(MarchPoint{from, &q_prev, &v_prev, &a_prev}, MarchPoint{instant, &q, &v, &a});
     if (stop && stop->load()) return finish("interrupted", "stopped at t = " + std::to_string(t));
   }
