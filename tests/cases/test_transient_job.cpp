@@ -225,6 +225,11 @@ TEST_CASE("an interrupted run restarts to the same result as an uninterrupted on
     }
   CHECK(worst <= 1e-9 * peak);
   CHECK(r2.summary.steps == rub::run_transient_job(ca, {}).summary.steps);
+  // Restarting a finished run changes nothing and reports the same counts.
+  const rub::TransientJobResult r3 = rub::run_transient_job(cb, again);
+  CHECK(r3.exit_code == 0);
+  CHECK(r3.summary.steps == r2.summary.steps);
+  CHECK(read_csv(b / "out/history.csv").rows.size() == ha.rows.size());
   // The stop really made contact: the probe saw the gap closed.
   double contacts = 0.0;
   for (const auto& row : ha.rows) contacts += row[ha.column("element.1:contact")];
@@ -295,6 +300,23 @@ fft_end = 4.999
   CHECK(f.rows[10][0] == doctest::Approx(2.0).epsilon(1e-12));
   CHECK(f.rows[10][1] == doctest::Approx(amplitude).epsilon(1e-5));
   CHECK(f.rows[20][1] < 1e-4 * amplitude);
+}
+
+TEST_CASE("a step collapse stops the run with exit 1; what was written stays valid") {
+  const fs::path d = scratch("collapse");
+  // The error tolerance cannot be met with steps of at least dt_min = dt_max / 2.
+  const rub::Case c = load(kGap, d, {"timedomain.tolerance=1e-14", "timedomain.dt_min=0.01"});
+  const rub::TransientJobResult r = rub::run_transient_job(c, {});
+  CHECK(r.exit_code == 1);
+  CHECK(r.summary.status == "step collapse");
+  CHECK(slurp(d / "out/summary.json").find("\"status\": \"step collapse\"") != std::string::npos);
+  const Table h = read_csv(d / "out/history.csv");
+  REQUIRE_FALSE(h.rows.empty());
+  for (size_t k = 0; k < h.rows.size(); ++k) {
+    CHECK(h.rows[k].size() == h.header.size());
+    CHECK(h.rows[k][0] == doctest::Approx(0.05 * static_cast<double>(k)));
+  }
+  CHECK(h.rows.back()[0] <= r.summary.t_end + 1e-12);
 }
 
 namespace {

@@ -224,6 +224,8 @@ TransientJobResult run_transient_job(const Case& c, const TransientJobOptions& o
       break;
     }
   }
+  if (summary.steps == 0 && marcher.time() >= c.duration - eps)
+    summary = marcher.advance_to(marcher.time(), observer, options.stop);  // the counters so far
   progress.finish();
   history.flush();
   summary.t_end = marcher.time();
