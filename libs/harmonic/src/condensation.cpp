@@ -99,6 +99,43 @@ bool LinearPart::load_amplitudes(double omega, std::vector<Eigen::VectorXcd>* ou
   return true;
 }
 
+namespace {
+
+// Models up to this size use dense complex LU (no sparse analysis overhead).
+constexpr Index kDenseLimit = 200;
+
+// The blocks of harmonic k from a factorised D_k (dense or sparse solver).
+// dd is D'_k (only read when derivatives); returns false when not finite.
+template <class Solver, class Matrix>
+bool fill_block(Solver& lu, const Eigen::MatrixXcd& b, const std::vector<Index>& nl,
+                const Eigen::VectorXcd& p, const Eigen::VectorXcd* dp, const Matrix* dd,
+                HarmonicBlock* blk) {
+  const Index m = static_cast<Index>(nl.size());
+  blk->x = lu.solve(b);
+  blk->z = lu.solve(p);
+  Eigen::MatrixXcd r(m, m);
+  blk->qlin.resize(m);
+  for (Index i = 0; i < m; ++i) {
+    r.row(i) = blk->x.row(nl[static_cast<size_t>(i)]);
+    blk->qlin[i] = blk->z[nl[static_cast<size_t>(i)]];
+  }
+  if (m > 0) {
+    blk->s = Eigen::PartialPivLU<Eigen::MatrixXcd>(r).inverse();
+  } else {
+    blk->s.resize(0, 0);
+  }
+  if (!blk->x.allFinite() || !blk->z.allFinite() || !blk->s.allFinite()) return false;
+  if (dd) {
+    const Eigen::MatrixXcd y = lu.transpose().solve(b);
+    const Eigen::MatrixXcd dr = -(y.transpose() * ((*dd) * blk->x));
+    blk->ds = -(blk->s * dr * blk->s);
+    blk->dqlin = y.transpose() * (*dp - (*dd) * blk->z);
+  }
+  return true;
+}
+
+}  // namespace
+
 bool LinearPart::update(double omega, bool derivatives) {
   if (valid_ && omega == omega_ && (!derivatives || derivatives_)) return true;
   valid_ = false;
@@ -125,46 +162,50 @@ bool LinearPart::update(double omega, bool derivatives) {
   Eigen::MatrixXcd b = Eigen::MatrixXcd::Zero(n, m);
   for (Index j = 0; j < m; ++j) b(nl_[static_cast<size_t>(j)], j) = 1.0;
   const double w = omega / nu_;
-  Eigen::SparseLU<ComplexSparse, Eigen::COLAMDOrdering<int>> lu;
+  const bool dense = n <= kDenseLimit;
+  Eigen::MatrixXcd kd, cd, md, dkd, dcd;
+  if (dense) {
+    kd = Eigen::MatrixXcd(kc), cd = Eigen::MatrixXcd(cc), md = Eigen::MatrixXcd(mc);
+    if (derivatives) dkd = Eigen::MatrixXcd(dk), dcd = Eigen::MatrixXcd(dc);
+  }
+  Eigen::SparseLU<ComplexSparse, Eigen::COLAMDOrdering<int>> slu;
+  Eigen::PartialPivLU<Eigen::MatrixXcd> dlu;
   for (int k = 0; k <= h_; ++k) {
     HarmonicBlock& blk = blocks_[static_cast<size_t>(k)];
     const double kw = k * w;
-    ComplexSparse d = kc + Complex(0.0, kw) * cc - (kw * kw) * mc;
-    d.makeCompressed();
-    lu.compute(d);
+    const Complex ik(0.0, static_cast<double>(k) / nu_), ikw(0.0, kw);
+    const double dm = 2.0 * k * k * w / nu_;
     std::ostringstream where;
     where << "the dynamic stiffness of harmonic " << k << " at omega = " << omega
           << " rad/s is singular";
-    if (lu.info() != Eigen::Success) {
-      message_ = where.str() + " (" + lu.lastErrorMessage() + ")";
-      return false;
-    }
-    blk.x = lu.solve(b);
-    blk.z = lu.solve(loads_k_[static_cast<size_t>(k)]);
-    Eigen::MatrixXcd r(m, m);
-    blk.qlin.resize(m);
-    for (Index i = 0; i < m; ++i) {
-      r.row(i) = blk.x.row(nl_[static_cast<size_t>(i)]);
-      blk.qlin[i] = blk.z[nl_[static_cast<size_t>(i)]];
-    }
-    Eigen::PartialPivLU<Eigen::MatrixXcd> rlu;
-    if (m > 0) {
-      rlu.compute(r);
-      blk.s = rlu.inverse();
+    const Eigen::VectorXcd* dpk = derivatives ? &dp[static_cast<size_t>(k)] : nullptr;
+    bool ok;
+    if (dense) {
+      dlu.compute(kd + ikw * cd - (kw * kw) * md);
+      if (!(dlu.rcond() > 1e-15)) {
+        message_ = where.str();
+        return false;
+      }
+      Eigen::MatrixXcd dd;
+      if (derivatives) dd = dkd + ik * cd + ikw * dcd - dm * md;
+      ok = fill_block(dlu, b, nl_, loads_k_[static_cast<size_t>(k)], dpk,
+                      derivatives ? &dd : nullptr, &blk);
     } else {
-      blk.s.resize(0, 0);
+      ComplexSparse d = kc + ikw * cc - (kw * kw) * mc;
+      d.makeCompressed();
+      slu.compute(d);
+      if (slu.info() != Eigen::Success) {
+        message_ = where.str() + " (" + slu.lastErrorMessage() + ")";
+        return false;
+      }
+      ComplexSparse dd;
+      if (derivatives) dd = dk + ik * cc + ikw * dc - dm * mc;
+      ok = fill_block(slu, b, nl_, loads_k_[static_cast<size_t>(k)], dpk,
+                      derivatives ? &dd : nullptr, &blk);
     }
-    if (!blk.x.allFinite() || !blk.z.allFinite() || !blk.s.allFinite()) {
+    if (!ok) {
       message_ = where.str();
       return false;
-    }
-    if (derivatives) {
-      const Eigen::MatrixXcd y = lu.transpose().solve(b);
-      ComplexSparse dd = dk + Complex(0.0, static_cast<double>(k) / nu_) * cc +
-                         Complex(0.0, kw) * dc - (2.0 * k * k * w / nu_) * mc;
-      const Eigen::MatrixXcd dr = -(y.transpose() * (dd * blk.x));
-      blk.ds = -(blk.s * dr * blk.s);
-      blk.dqlin = y.transpose() * (dp[static_cast<size_t>(k)] - dd * blk.z);
     }
   }
   omega_ = omega;

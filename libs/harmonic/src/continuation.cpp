@@ -186,7 +186,10 @@ HarmonicSummary continuation(HarmonicSystem& system, const HarmonicOptions& opti
       cn = correct_arclength(system, &xn, &wn, tangent, zp, kappa, ds, force_scale, options);
       summary.corrector_iterations += cn.iterations;
       ok = cn.converged && tangent_at(system, xn, wn, kappa, tangent, &tn);
-      if (ok && tn.dot(tangent) < cos_max && ds > ds_min) ok = false;
+      // A sharp turn is retried with a shorter step, unless the step cannot be
+      // halved any more: the discrete AFT residual of a non-smooth law has real
+      // kinks (a sample entering contact), where the tangent jumps at any step.
+      if (ok && tn.dot(tangent) < cos_max && 0.5 * ds >= ds_min) ok = false;
     }
     if (!ok) {
       ds *= 0.5;

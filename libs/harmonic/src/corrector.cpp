@@ -226,7 +226,8 @@ CorrectorResult correct_arclength(HarmonicSystem& system, Eigen::VectorXd* x, do
   out.residual_scale = system.residual_scale();
   const bool root = out.residual_norm <= options.tolerance * out.residual_scale ||
                     out.residual_norm <= options.absolute_tolerance || dim == 0;
-  const bool on_plane = std::abs(g) <= std::max(options.tolerance * step, 1e-14 * zsize);
+  // |weight g| <= tolerance * force scale, as for the HB rows.
+  const bool on_plane = std::abs(g) <= (options.tolerance + 1e-14) * std::max(zsize, step);
   out.converged = root && on_plane;
   if (!out.converged)
     out.message = std::string(root ? "off the arclength plane" : "not a root") +

@@ -7,7 +7,7 @@
 // A least-squares minimum that is not a root is a failure, never a point: the
 // final residual is re-evaluated and accepted only when
 //   |r| <= tolerance * residual_scale   or   |r| <= absolute_tolerance
-// (and, on the arclength, |t . (z - z_pred)| <= tolerance * step).
+// (and, on the arclength, |t . (z - z_pred)| <= tolerance * |z|).
 
 #include <Eigen/Core>
 #include <string>

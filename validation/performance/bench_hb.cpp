@@ -1,0 +1,154 @@
+// Harmonic-balance benchmark (printed, never asserted): points per second and
+// corrector iterations per point of continuation over speed, and the share of
+// the time spent in AFT (element sampling, FFTs, AFT Jacobian assembly), in the
+// linear part (dynamic-stiffness factorisations and condensation) and in
+// stability (Hill's method), for
+//   1. a Duffing curve, H = 7 (N = 32), through both folds;
+//   2. a forced gap-oscillator curve, H = 21, N = 512;
+//   3. a 400-DOF spring-mass chain with a cubic spring at its tip, H = 7
+//      (condensation onto one DOF; the linear part dominates);
+// and, as a side-by-side reference, the AFT Jacobian block by FFT of the
+// sampled Jacobian against the dense product P diag(J) T it replaces.
+// Run: OPENBLAS_NUM_THREADS=1 ./bench_hb
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCore>
+#include <chrono>
+#include <cstdio>
+#include <vector>
+
+#include "rub/elements/textbook.hpp"
+#include "rub/harmonic/aft.hpp"
+#include "rub/harmonic/continuation.hpp"
+#include "rub/harmonic/version.hpp"
+#include "rub/model/linear_model.hpp"
+
+using namespace rub;
+
+namespace {
+
+LinearModel chain(int n, double m, double k) {
+  std::vector<Eigen::Triplet<double>> mt, kt;
+  for (int i = 0; i < n; ++i) {
+    mt.emplace_back(i, i, m);
+    kt.emplace_back(i, i, i + 1 < n ? 2.0 * k : k);
+    if (i + 1 < n) kt.emplace_back(i, i + 1, -k), kt.emplace_back(i + 1, i, -k);
+  }
+  Eigen::SparseMatrix<double> ms(n, n), ks(n, n);
+  ms.setFromTriplets(mt.begin(), mt.end());
+  ks.setFromTriplets(kt.begin(), kt.end());
+  std::vector<DofInfo> dofs(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) dofs[static_cast<size_t>(i)].node = std::string("q").append(std::to_string(i + 1));
+  return LinearModel(ms, ks, DofMap(dofs), std::nullopt, "chain");
+}
+
+void report(const char* name, const HarmonicOptions& o, const HarmonicSummary& s) {
+  const double it_per_point = s.points > 0 ? double(s.corrector_iterations) / s.points : 0.0;
+  std::printf("%-34s H=%-3d N=%-4d %s\n", name, o.harmonics, o.resolved_samples(), s.brief().c_str());
+  std::printf("    %6ld points  %8.1f points/s  %5.2f corrector iterations/point  "
+              "%ld residuals, %ld Jacobians\n",
+              s.points, s.points / s.wall_time_s, it_per_point, s.residual_evaluations,
+              s.jacobian_evaluations);
+  std::printf("    time %.3f s: AFT %4.1f %%, linear part %4.1f %%, stability %4.1f %%, "
+              "rest (Ceres, tangents, recovery) %4.1f %%\n",
+              s.wall_time_s, 100 * s.aft_time_s / s.wall_time_s, 100 * s.linear_time_s / s.wall_time_s,
+              100 * s.stability_time_s / s.wall_time_s,
+              100 * (s.wall_time_s - s.aft_time_s - s.linear_time_s - s.stability_time_s) / s.wall_time_s);
+  for (size_t i = 0; i < s.turning_point_omegas.size(); ++i)
+    std::printf("    turning point %zu at omega = %.5f rad/s\n", i + 1, s.turning_point_omegas[i]);
+}
+
+void aft_reference(int h, int n) {
+  Aft aft(h, n);
+  const int c = 2 * h + 1;
+  Eigen::VectorXd jn = Eigen::VectorXd::Random(n);
+  Eigen::MatrixXd t(n, c), p(c, n);
+  for (int col = 0; col < c; ++col) {
+    Eigen::MatrixXd e = Eigen::MatrixXd::Zero(1, c), s(n, 1);
+    e(0, col) = 1.0;
+    aft.inverse(e, s);
+    t.col(col) = s.col(0);
+  }
+  for (int s = 0; s < n; ++s) {
+    Eigen::MatrixXd e = Eigen::MatrixXd::Zero(n, 1), f(1, c);
+    e(s, 0) = 1.0;
+    aft.forward(e, f);
+    p.col(s) = f.row(0).transpose();
+  }
+  std::vector<std::complex<double>> spec(static_cast<size_t>(n / 2 + 1));
+  Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(c, c), dense(c, c), pj(c, n);
+  const int reps = 2000;
+  auto t0 = std::chrono::steady_clock::now();
+  for (int r = 0; r < reps; ++r) {
+    aft.spectrum(jn.data(), spec.data());
+    aft.add_jacobian_block(spec.data(), 0, 0, 1, 1.0, jac);
+  }
+  auto t1 = std::chrono::steady_clock::now();
+  for (int r = 0; r < reps; ++r) {
+    pj.noalias() = p * jn.asDiagonal();
+    dense.noalias() = pj * t;
+  }
+  auto t2 = std::chrono::steady_clock::now();
+  const double fft_us = std::chrono::duration<double, std::micro>(t1 - t0).count() / reps;
+  const double dense_us = std::chrono::duration<double, std::micro>(t2 - t1).count() / reps;
+  std::printf("AFT Jacobian block H=%d N=%d: FFT + convolution %.2f us, dense P diag(J) T %.2f us "
+              "(x%.1f); max difference %.2e\n",
+              h, n, fft_us, dense_us, dense_us / fft_us,
+              (jac / reps - dense).cwiseAbs().maxCoeff());
+}
+
+}  // namespace
+
+int main() {
+  std::printf("harmonic-balance benchmark (%s)\n", harmonic_backend());
+  {
+    const LinearModel model = chain(1, 1.0, 1.0);
+    auto cubic = make_cubic_spring({0, kGround, 0.1, ""});
+    auto damper = make_dashpot({0, kGround, 0.05, ""});
+    auto load = make_harmonic_force({0, 0.18, 1.0, 0.0, ""});
+    HarmonicOptions o;
+    o.harmonics = 7;
+    o.from_omega = 0.5;
+    o.to_omega = 2.0;
+    for (const char* stability : {"hill", "none"}) {
+      o.stability = stability;
+      const auto s = run_harmonic(model, {cubic.get(), damper.get(), load.get()}, o, {});
+      report(o.stability == "hill" ? "Duffing, Hill stability" : "Duffing, no stability", o, s);
+    }
+  }
+  {
+    const LinearModel model = chain(1, 1.0, 1.0);
+    auto gap = make_gap_spring({0, kGround, 0.5, 4.0, ""});
+    auto damper = make_dashpot({0, kGround, 0.1, ""});
+    auto load = make_harmonic_force({0, 0.5, 1.0, 0.0, ""});
+    HarmonicOptions o;
+    o.harmonics = 21;
+    o.samples = 512;
+    o.from_omega = 0.5;
+    o.to_omega = 2.0;
+    for (const char* stability : {"hill", "none"}) {
+      o.stability = stability;
+      const auto s = run_harmonic(model, {gap.get(), damper.get(), load.get()}, o, {});
+      report(o.stability == "hill" ? "gap oscillator, Hill stability" : "gap oscillator, no stability",
+             o, s);
+    }
+  }
+  {
+    // 400 masses of 1/400 kg, springs 400 N/m: modes near 1.57, 4.71 rad/s, ...
+    const int n = 400;
+    const LinearModel model = chain(n, 1.0 / n, 1.0 * n);
+    auto cubic = make_cubic_spring({n - 1, kGround, 2000.0, ""});
+    auto damper = make_dashpot({n - 1, kGround, 0.05, ""});
+    auto load = make_harmonic_force({n / 2, 0.1, 1.0, 0.0, ""});
+    HarmonicOptions o;
+    o.harmonics = 7;
+    o.from_omega = 0.5;
+    o.to_omega = 6.0;
+    o.stability = "none";
+    const auto s = run_harmonic(model, {cubic.get(), damper.get(), load.get()}, o, {});
+    report("400-DOF chain + tip cubic spring", o, s);
+  }
+  aft_reference(7, 32);
+  aft_reference(21, 512);
+  return 0;
+}
