@@ -269,3 +269,55 @@ TEST_CASE("options are checked and name the key") {
   o.tolerance = 0.0;
   CHECK_THROWS_WITH_AS(o.validate(), doctest::Contains("tolerance"), InputError);
 }
+
+TEST_CASE("sparse factorisations give the dense results") {
+  // dense_limit = 0 sends S to SimplicialLDLT (symmetric) or SparseLU (gyroscopic).
+  ChainCase cc;
+  const auto schedule = constant_speed(2.0 * pi * 14.0);
+  MarcherOptions o;
+  o.tolerance = 1e-6;
+  o.dt_max = 1e-3;
+  Marcher dense(cc.model, raw(cc.elements), *schedule, o);
+  o.dense_limit = 0;
+  Marcher sparse(cc.model, raw(cc.elements), *schedule, o);
+  for (Marcher* m : {&dense, &sparse}) m->set_state(0.0, start(0.0, 0.0, 0.0), start(0.0, 0.0, 0.0));
+  const auto rd = dense.advance_to(0.2);
+  const auto rs = sparse.advance_to(0.2);
+  REQUIRE(rd.ok());
+  REQUIRE(rs.ok());
+  CHECK(rs.steps == rd.steps);
+  CHECK((dense.q() - sparse.q()).lpNorm<Eigen::Infinity>() <= 1e-9 * dense.q().lpNorm<Eigen::Infinity>());
+
+  Eigen::MatrixXd mm = Eigen::MatrixXd::Identity(2, 2), kk = 4.0e4 * Eigen::MatrixXd::Identity(2, 2);
+  const LinearModel rotor = make_model(mm, kk);
+  Gyroscopic gyro({.dof_rx = 0, .dof_ry = 1, .polar_inertia = 0.5});
+  const auto spin = constant_speed(300.0);
+  MarcherOptions f = fixed(Scheme::generalized_alpha, 1e-4);
+  Marcher a(rotor, {&gyro}, *spin, f);
+  f.dense_limit = 0;
+  Marcher b(rotor, {&gyro}, *spin, f);
+  for (Marcher* m : {&a, &b}) m->set_state(0.0, Eigen::Vector2d(1e-3, 0.0), Eigen::Vector2d::Zero());
+  REQUIRE(a.advance_to(0.05).ok());
+  REQUIRE(b.advance_to(0.05).ok());
+  CHECK((a.q() - b.q()).lpNorm<Eigen::Infinity>() <= 1e-12);
+}
+
+TEST_CASE("fixed steps restart exactly and keep their factorisation (shooting)") {
+  ChainCase cc;
+  const auto schedule = constant_speed(2.0 * pi * 14.0);
+  const double period = 1.0 / 14.0;
+  Marcher m(cc.model, raw(cc.elements), *schedule, fixed(Scheme::generalized_alpha, period / 256));
+  const Eigen::VectorXd q0 = start(1e-4, 1e-3, 1.1e-3), v0 = start(0.0, 0.05, 0.0);
+  m.set_state(0.0, q0, v0);
+  const auto r1 = m.advance_to(period);
+  REQUIRE(r1.ok());
+  CHECK(r1.steps == 256);
+  CHECK(m.time() == period);
+  const Eigen::VectorXd q1 = m.q();
+  m.set_state(0.0, q0, v0);
+  const auto r2 = m.advance_to(period);
+  REQUIRE(r2.ok());
+  CHECK(r2.steps == 256);
+  CHECK(r2.factorizations == 0);  // the cached S(h) is reused
+  CHECK((m.q() - q1).lpNorm<Eigen::Infinity>() == 0.0);
+}

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "condensed_newton.hpp"
 #include "linear_part.hpp"
@@ -19,6 +20,15 @@ namespace rub {
 
 using detail::ElementSlot;
 using detail::SlotKind;
+
+namespace {
+// "1.234567e-05" style, enough digits to tell steps apart.
+std::string seconds(double t) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.9g", t);
+  return b;
+}
+}  // namespace
 
 struct Marcher::Impl {
   Impl(const LinearModel& m, std::vector<const Element*> elements, const SpeedSchedule& s,
@@ -275,11 +285,11 @@ MarcherSummary Marcher::Impl::advance_to(double t_end, const StepObserver& on_st
     newton += r.iterations;
     factorizations += r.factorizations;
     if (r.outcome == detail::StepOutcome::fatal)
-      return finish("element failure", r.message + " at t = " + std::to_string(t));
+      return finish("element failure", r.message + " at t = " + seconds(t));
     if (r.outcome != detail::StepOutcome::converged) {
       ++rejected;
       if (!controller.on_failure())
-        return finish("step collapse", "at t = " + std::to_string(t) + " s: " + r.message +
+        return finish("step collapse", "at t = " + seconds(t) + " s: " + r.message +
                                            " with the step at dt_min");
       continue;
     }
@@ -319,9 +329,9 @@ MarcherSummary Marcher::Impl::advance_to(double t_end, const StepObserver& on_st
       if (!ok) {
         ++rejected;
         if (!controller.on_rejection(why, std::isfinite(err) ? err : 1e30))
-          return finish("step collapse", "at t = " + std::to_string(t) +
+          return finish("step collapse", "at t = " + seconds(t) +
                                              " s the step fell below dt_min = " +
-                                             std::to_string(opt.dt_min));
+                                             seconds(opt.dt_min) + " s");
         continue;
       }
       quiet = quiet && !force_jump && err <= 1.0 / 16.0;
@@ -331,7 +341,7 @@ MarcherSummary Marcher::Impl::advance_to(double t_end, const StepObserver& on_st
     const Instant from = instant;
     accept(step, t_next, new_events, quiet, q1, v1, a1, factor, in);
     if (on_step) on_step(MarchPoint{from, &q_prev, &v_prev, &a_prev}, MarchPoint{instant, &q, &v, &a});
-    if (stop && stop->load()) return finish("interrupted", "stopped at t = " + std::to_string(t));
+    if (stop && stop->load()) return finish("interrupted", "stopped at t = " + seconds(t));
   }
   return finish("ok", "");
 }

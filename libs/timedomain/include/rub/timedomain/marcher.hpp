@@ -8,6 +8,29 @@
 //
 // Public API used by rubtm (through libs/cases) and by libs/harmonic (for the
 // monodromy matrix by shooting). Nothing here knows an element class by name.
+//
+// How it works (the pieces are in src/):
+//  - scheme.hpp: coefficients from rho_inf; element forces and loads are blended
+//    as the stiffness forces, (1-af) f(n+1) + af f(n), f(n) the committed force
+//    of the last accepted step; elements are evaluated at the step end with
+//    Step{instant at t_n, instant at t_{n+1}} (theta from the schedule, exact).
+//  - linear_part.hpp: the model and the linear elements' matrices (speed-
+//    independent ones folded in exactly; speed-dependent ones, e.g. gyroscopics,
+//    and the model's K(omega) held at a reference speed refreshed when omega
+//    moves by omega_refresh), S(h) factorised once per step size on the ladder
+//    dt_max 2^-k and cached (LRU) with W = S^-1 B.
+//  - condensed_newton.hpp: the exact residual and Newton on the non-linear DOFs
+//    only (a small dense solve on the DOFs of the elements in contact), the
+//    full state recovered by one product; condensed_newton = false gives the
+//    full Newton reference.
+//  - step_controller.hpp: the local error estimate's norm, contact limits,
+//    rejection, halving and growth; fixed steps on a grid when !adaptive.
+// Counters in MarcherSummary (steps, rejected_steps, newton_iterations,
+// factorizations, contact_events, wall_time_s) accumulate from set_state() and
+// are part of save()/restore(). Element histories are committed only on
+// accepted steps. With adaptive = false, set_state() restarts the marcher
+// cheaply (the factorisations are kept) and the steps land exactly on
+// t0 + k dt_max, a step that fails being redone as halves.
 
 #include <Eigen/Core>
 #include <atomic>
@@ -82,7 +105,9 @@ class Marcher {
           const SpeedSchedule& schedule, MarcherOptions options);
   ~Marcher();
 
-  // Sets the state at time t; element histories restart from initial_history().
+  // Sets the state at time t; element histories restart from initial_history(),
+  // counters from zero, and the acceleration is computed from M a = f - C v - K q.
+  // An element failing at this state is reported by the next advance_to().
   void set_state(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v);
   // Marches to t_end. `on_step` (may be empty) is called after every accepted
   // step with the state at the step's start and end, for output interpolation;
