@@ -41,6 +41,7 @@ TEST_CASE("the 4-DOF model loads identically from MTX, DMIG small/large field an
       files_of("chain4.op4", "chain4.op4", "MAA", "KAA", "chain4_dofs.csv"),
       files_of("chain4_sparse.op4", "chain4_sparse.op4", "MAA", "KAA", "chain4_dofs.csv"),
       files_of("chain4_m.mtx", "chain4.pch", "", "KAAX", "chain4_dofs.csv"),
+      files_of("chain4_bin.op4", "chain4_bin_be.op4", "MAA", "KAA", "chain4_dofs.csv"),
   };
   for (const ModelFiles& f : forms) {
     INFO(f.mass.string() << " + " << f.stiffness.string());

@@ -41,6 +41,11 @@ void check_error(const std::string& name, const std::string& text, int line,
   CHECK(contains(message, what));
 }
 
+std::string detail_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
 }  // namespace
 
 TEST_CASE("dense OUTPUT4: double precision E format and single precision D format") {
@@ -108,5 +113,38 @@ TEST_CASE("bad OUTPUT4 files name the file and the line") {
                    "no OUTPUT4 matrix named 'X' (the file has: K)"));
   }
   const auto binary = write_file("b.op4", std::string("\x18\0\0\0\x02\0\0\0", 8));
-  CHECK(contains(input_error_of([&] { read_op4(binary); }), "binary OUTPUT4"));
+  CHECK(contains(input_error_of([&] { read_op4(binary); }),
+                 "b.op4: byte 0: record of 24 bytes runs past the end"));
+}
+
+TEST_CASE("binary OUTPUT4: little-endian dense and sparse, big-endian BIGMAT and single") {
+  const auto little = test::data_dir() / "chain4_bin.op4";
+  CHECK(Eigen::MatrixXd(read_op4(little, "KAA")) == reference_stiffness());
+  const SparseMatrix m_ascii = read_op4(test::data_dir() / "chain4.op4", "MAA");
+  CHECK(Eigen::MatrixXd(read_op4(little, "MAA")) == Eigen::MatrixXd(m_ascii));
+  const auto big = test::data_dir() / "chain4_bin_be.op4";
+  CHECK(Eigen::MatrixXd(read_op4(big, "KAA")) == reference_stiffness());
+  // Single precision: the float nearest each value.
+  const SparseMatrix m_single = read_op4(big, "MAA");
+  CHECK(m_single.coeff(0, 0) == static_cast<double>(1.333333f));
+  CHECK(m_single.coeff(2, 1) == 0.125);
+  CHECK(m_single.nonZeros() == m_ascii.nonZeros());
+}
+
+TEST_CASE("bad binary OUTPUT4 files name the byte") {
+  const std::string bytes = detail_bytes(test::data_dir() / "chain4_bin.op4");
+  // Cut inside the second record.
+  std::string cut = bytes.substr(0, 40);
+  std::string message = input_error_of([&] { read_op4(write_file("cut.op4", cut)); });
+  CHECK(contains(message, "cut.op4: byte 32: record of 28 bytes runs past the end"));
+  // A wrong closing record length.
+  std::string bad = bytes;
+  bad[28] = 0x1d;
+  message = input_error_of([&] { read_op4(write_file("close.op4", bad)); });
+  CHECK(contains(message, "close.op4: byte 28: the record's closing length differs"));
+  // TYPE 3 (complex) in the header.
+  bad = bytes;
+  bad[16] = 3;
+  message = input_error_of([&] { read_op4(write_file("complex.op4", bad)); });
+  CHECK(contains(message, "complex.op4: byte 0: matrix KAA: TYPE = 3"));
 }

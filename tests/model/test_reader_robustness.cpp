@@ -41,7 +41,7 @@ void hammer(const std::string& file,
   };
   Outcome truncated, corrupted;
   for (size_t n = 0; n < bytes.size(); ++n) run(bytes.substr(0, n), &truncated);
-  const std::string replacements = std::string("9-+. \n*,xDE\t", 12) + std::string(1, '\0');
+  const std::string replacements = std::string("9-+. \n*,xDE\t\x7f\xff", 14) + std::string(1, '\0');
   for (size_t i = 0; i < bytes.size(); i += 5)
     for (char c : replacements) {
       std::string mangled = bytes;
@@ -70,4 +70,6 @@ TEST_CASE("truncated and corrupted files give a matrix or an InputError") {
   hammer("chain4.op4", [](const auto& p) { read_op4(p, "MAA"); });
   hammer("chain4_sparse.op4", [](const auto& p) { read_op4(p, "MAA"); });
   hammer("chain4_sparse.op4", [](const auto& p) { read_op4(p, "KAA"); });
+  hammer("chain4_bin.op4", [](const auto& p) { read_op4(p, "MAA"); });
+  hammer("chain4_bin_be.op4", [](const auto& p) { read_op4(p, "MAA"); });
 }

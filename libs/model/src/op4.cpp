@@ -1,15 +1,15 @@
-// NASTRAN OUTPUT4 reader, ASCII (formatted) form: header `NCOL NROW FORM TYPE
-// NAME FORMAT` (4I8, A8, a Fortran format such as 1P,3E23.16), then per column
-// `ICOL IROW NW` (3I8) and the values in that format; a column ICOL = NCOL+1
-// ends the matrix. Dense columns (IROW > 0: NW values from row IROW), sparse
-// non-BIGMAT strings (IROW = 0, one integer IS = IROW + 65536 (L + 1) per
-// string) and BIGMAT strings (NROW < 0 or >= 65536: `L+1 IROW` per string), L
-// in words (two per double-precision value). Real single and double precision.
+// NASTRAN OUTPUT4 reader (binary files go to op4_binary.cpp), ASCII (formatted) form: header `NCOL
+// NROW FORM TYPE NAME FORMAT` (4I8, A8, a Fortran format such as 1P,3E23.16), then per column `ICOL
+// IROW NW` (3I8) and the values in that format; a column ICOL = NCOL+1 ends the matrix. Dense
+// columns (IROW > 0: NW values from row IROW), sparse non-BIGMAT strings (IROW = 0, one integer IS
+// = IROW + 65536 (L + 1) per string) and BIGMAT strings (NROW < 0 or >= 65536: `L+1 IROW` per
+// string), L in words (two per double-precision value). Real single and double precision.
 #include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
 
+#include "op4_detail.hpp"
 #include "rub/model/error.hpp"
 #include "rub/model/readers.hpp"
 #include "text_input.hpp"
@@ -22,10 +22,7 @@ using detail::quote_token;
 constexpr long long kMaxDimension = 100'000'000;
 constexpr long long kBigmatRows = 65536;
 
-struct Op4Matrix {
-  std::string name;
-  SparseMatrix matrix;
-};
+using detail::Op4Matrix;
 
 class Op4AsciiReader {
  public:
@@ -255,11 +252,13 @@ bool looks_binary(const std::string& bytes) {
 
 SparseMatrix read_op4(const std::filesystem::path& path, const std::string& name) {
   const std::string file = path.string();
-  if (looks_binary(detail::read_bytes(path)))
-    throw InputError(file +
-                     ": a binary OUTPUT4 file: only the ASCII form is supported; write "
-                     "it with OUTPUT4 ... FORMATTED (or convert it)");
-  std::vector<Op4Matrix> matrices = Op4AsciiReader(file, detail::read_lines(path)).read_all();
+  if (std::filesystem::is_directory(path))
+    throw InputError(file + ": is a directory, expected a file");
+  const std::string bytes = detail::read_bytes(path);
+  std::vector<Op4Matrix> matrices = looks_binary(bytes)
+                                        ? detail::read_op4_binary(file, bytes)
+                                        : Op4AsciiReader(file, detail::read_lines(path)).read_all();
+  if (matrices.empty()) throw InputError(file + ": the file holds no OUTPUT4 matrix");
   const std::string wanted(detail::trim(name));
   if (wanted.empty()) return std::move(matrices.front().matrix);
   std::string found;

@@ -160,3 +160,58 @@ def op4_sparse(name, mat, n, form, bigmat, per, width, digits):
 # Sparse: K non-BIGMAT strings, M BIGMAT strings.
 (HERE / "chain4_sparse.op4").write_text(op4_sparse("KAA", full(K), 4, 6, False, 3, 23, 16) +
                                         op4_sparse("MAA", full(M), 4, 6, True, 3, 23, 16))
+
+# ---- OUTPUT4 binary --------------------------------------------------------
+import struct
+
+
+def record(endian, payload):
+    n = struct.pack(endian + "i", len(payload))
+    return n + payload + n
+
+
+def op4_binary(name, mat, n, form, mtype, endian="<", sparse=False, bigmat=False):
+    """Fortran unformatted records with 4-byte markers and 4-byte integers."""
+    real = "d" if mtype == 2 else "f"
+    wper = 2 if mtype == 2 else 1  # 4-byte words per value
+    out = record(endian, struct.pack(endian + "4i8s", n, -n if bigmat else n, form, mtype,
+                                     name.ljust(8).encode()))
+    for j in range(n):
+        rows = [i for i in range(n) if (i, j) in mat]
+        if not rows:
+            continue
+        if not sparse:
+            r0, r1 = rows[0], rows[-1]
+            vals = [float(mat.get((i, j), "0")) for i in range(r0, r1 + 1)]
+            body = struct.pack(endian + "3i", j + 1, r0 + 1, wper * len(vals))
+            body += struct.pack(endian + "%d%s" % (len(vals), real), *vals)
+        else:
+            strings = []
+            for i in rows:
+                if strings and strings[-1][-1] == i - 1:
+                    strings[-1].append(i)
+                else:
+                    strings.append([i])
+            data = b""
+            words = 0
+            for s in strings:
+                L = wper * len(s)
+                if bigmat:
+                    data += struct.pack(endian + "2i", L + 1, s[0] + 1)
+                    words += L + 2
+                else:
+                    data += struct.pack(endian + "i", (s[0] + 1) + ((L + 1) << 16))
+                    words += L + 1
+                data += struct.pack(endian + "%d%s" % (len(s), real), *[float(mat[(i, j)]) for i in s])
+            body = struct.pack(endian + "3i", j + 1, 0, words) + data
+        out += record(endian, body)
+    out += record(endian, struct.pack(endian + "3i", n + 1, 1, wper) +
+                  struct.pack(endian + real, 2 ** 0.5))
+    return out
+
+
+(HERE / "chain4_bin.op4").write_bytes(op4_binary("KAA", full(K), 4, 6, 2) +
+                                      op4_binary("MAA", full(M), 4, 6, 2, sparse=True))
+(HERE / "chain4_bin_be.op4").write_bytes(op4_binary("KAA", full(K), 4, 6, 2, ">", sparse=True,
+                                                    bigmat=True) +
+                                         op4_binary("MAA", full(M), 4, 6, 1, ">"))

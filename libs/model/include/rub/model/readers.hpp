@@ -30,7 +30,8 @@ struct DmigMatrix {
 // One DMIG matrix by name (case-insensitive) from a punch file.
 DmigMatrix read_dmig(const std::filesystem::path& path, const std::string& name);
 
-// One OUTPUT4 ASCII matrix by name (empty name: the first in the file).
+// One OUTPUT4 matrix by name (empty name: the first in the file), ASCII or binary
+// (either byte order, 32- or 64-bit words); dense, sparse and BIGMAT columns.
 SparseMatrix read_op4(const std::filesystem::path& path, const std::string& name = "");
 
 // A matrix file by extension (.mtx, .op4; .pch needs a matrix name).
