@@ -4,7 +4,8 @@
 // linear part (dynamic-stiffness factorisations and condensation) and in
 // stability (Hill's method), for
 //   1. a Duffing curve, H = 7 (N = 32), through both folds;
-//   2. a forced gap-oscillator curve, H = 21, N = 512;
+//   2. a forced gap-oscillator curve, H = 21, N = 512, with Hill's multipliers
+//      held against shooting (the time marcher's monodromy matrix) per point;
 //   3. a 400-DOF spring-mass chain with a cubic spring at its tip, H = 7
 //      (condensation onto one DOF; the linear part dominates);
 // and, as a side-by-side reference, the AFT Jacobian block by FFT of the
@@ -20,6 +21,7 @@
 #include "rub/elements/textbook.hpp"
 #include "rub/harmonic/aft.hpp"
 #include "rub/harmonic/continuation.hpp"
+#include "rub/harmonic/stability.hpp"
 #include "rub/harmonic/version.hpp"
 #include "rub/model/linear_model.hpp"
 
@@ -132,6 +134,32 @@ int main() {
       report(o.stability == "hill" ? "gap oscillator, Hill stability" : "gap oscillator, no stability",
              o, s);
     }
+    // Hill against shooting (the marcher's monodromy matrix) along the same curve.
+    o.stability = "hill";
+    HarmonicSystem sys(model, {gap.get(), damper.get(), load.get()}, o);
+    std::vector<Solution> points;
+    continuation(sys, o, [&points](const Solution& p) { points.push_back(p); });
+    HarmonicOptions so = o;
+    so.shooting_steps = 4096;
+    int disagree = 0;
+    double worst = 0.0, worst_w = 0.0;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (const Solution& p : points) {
+      const StabilityResult sh = shooting_stability(sys, p, so);
+      if (!sh.computed) {
+        std::printf("    shooting unavailable: %s\n", sh.message.c_str());
+        break;
+      }
+      if (sh.stable != p.stable) ++disagree;
+      const double d = std::abs(sh.multipliers.cwiseAbs().maxCoeff() -
+                                p.floquet_multipliers.cwiseAbs().maxCoeff());
+      if (d > worst) worst = d, worst_w = p.omega;
+    }
+    const double shoot_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("    Hill vs shooting (4096 steps/period) on %zu points: %d disagree on stability, "
+                "max | |mu|max difference | = %.2e at omega = %.4f; shooting %.3f s (%.1f ms/point)\n",
+                points.size(), disagree, worst, worst_w, shoot_s, 1e3 * shoot_s / points.size());
   }
   {
     // 400 masses of 1/400 kg, springs 400 N/m: modes near 1.57, 4.71 rad/s, ...
@@ -143,7 +171,7 @@ int main() {
     HarmonicOptions o;
     o.harmonics = 7;
     o.from_omega = 0.5;
-    o.to_omega = 6.0;
+    o.to_omega = 1.4;  // superharmonic resonances of the first mode (1.57 rad/s)
     o.stability = "none";
     const auto s = run_harmonic(model, {cubic.get(), damper.get(), load.get()}, o, {});
     report("400-DOF chain + tip cubic spring", o, s);

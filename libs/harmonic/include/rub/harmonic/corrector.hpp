@@ -39,7 +39,9 @@ CorrectorResult correct_arclength(HarmonicSystem& system, Eigen::VectorXd* x, do
                                   double kappa, double step, double force_scale,
                                   const HarmonicOptions& options);
 
-// Names of the linear solvers this Ceres build offers for `linear_solver`.
+// Whether this Ceres build has a sparse linear algebra library (SuiteSparse or
+// Eigen sparse), needed by linear_solver = "sparse_normal_cholesky"; without
+// one that choice falls back to "auto".
 bool sparse_linear_solver_available();
 
 }  // namespace rub
