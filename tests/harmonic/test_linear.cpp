@@ -92,3 +92,30 @@ TEST_CASE("a linear system equals the analytic receptance at every harmonic") {
     }
   }
 }
+
+TEST_CASE("nu = 2: loads at engine order k appear at harmonic 2k of omega / 2") {
+  Chain ch;
+  HarmonicOptions o;
+  o.harmonics = 7;
+  o.nu = 2;
+  o.stability = "none";
+  const double omega = 6.2;
+  o.from_omega = o.to_omega = omega;
+  Solution got;
+  const auto summary = run_harmonic(ch.model, {ch.d1.get(), ch.d2.get(), ch.f1.get(), ch.f2.get(),
+                                               ch.f3.get(), ch.gap.get()},
+                                    o, [&got](const Solution& s) { got = s; });
+  REQUIRE(summary.ok());
+  CHECK(got.base_frequency() == doctest::Approx(omega / 2));
+  const double scale = std::abs(ch.response(1, omega)[0]);
+  for (int k = 0; k <= 7; ++k)
+    for (int j = 0; j < 2; ++j) {
+      const bool even = k % 2 == 0 && k >= 2 && k <= 6;
+      const Complex expected = even ? ch.response(k / 2, omega)[j] : Complex(0.0);
+      const double a = got.coefficients(j, cosine_column(k));
+      const double b = k > 0 ? got.coefficients(j, sine_column(k)) : 0.0;
+      CHECK(std::abs(a - expected.real()) <= 1e-10 * scale);
+      CHECK(std::abs(-b - expected.imag()) <= 1e-10 * scale);
+    }
+  CHECK(got.period() == doctest::Approx(2.0 * 2.0 * std::numbers::pi / omega));
+}
