@@ -17,3 +17,8 @@ rub_add_test(test_transient_job SOURCES test_transient_job.cpp LIBS rub::cases u
 target_include_directories(test_transient_job PRIVATE ${PROJECT_SOURCE_DIR}/libs/cases/src)
 target_compile_definitions(test_transient_job PRIVATE RUB_RUBTM="$<TARGET_FILE:rubtm>")
 add_dependencies(test_transient_job rubtm)
+
+rub_add_test(test_cli SOURCES test_cli.cpp LIBS rub::cases)
+target_compile_definitions(test_cli PRIVATE RUB_RUBTM="$<TARGET_FILE:rubtm>" RUB_RUBHB="$<TARGET_FILE:rubhb>"
+                                            RUB_EXAMPLES_DIR="${_examples}")
+add_dependencies(test_cli rubtm rubhb)

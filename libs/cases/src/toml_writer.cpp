@@ -65,8 +65,13 @@ bool is_section(const toml::node& n) {
 }
 
 void write_table(std::ostringstream& out, const toml::table& t, const std::string& prefix) {
+  // `title` and an element's `type` first, then the other plain keys in order.
+  for (const char* first : {"title", "type"})
+    if (const toml::node* v = t.get(first); v && !is_section(*v))
+      out << first << " = " << toml_value_text(*v) << "\n";
   for (auto&& [k, v] : t)
-    if (!is_section(v)) out << key_text(k.str()) << " = " << toml_value_text(v) << "\n";
+    if (!is_section(v) && k.str() != "title" && k.str() != "type")
+      out << key_text(k.str()) << " = " << toml_value_text(v) << "\n";
   for (auto&& [k, v] : t) {
     const std::string name = prefix.empty() ? key_text(k.str()) : prefix + "." + key_text(k.str());
     if (v.is_table() && !v.as_table()->is_inline()) {

@@ -1,0 +1,102 @@
+// The command line of rubtm and rubhb: --help with an example, --version,
+// --check printing the resolved case and running nothing, exit statuses.
+#include <doctest/doctest.h>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "rub/cases/case.hpp"
+
+extern char** environ;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Run run(const char* exe, const std::vector<std::string>& args) {
+  const fs::path d = fs::temp_directory_path() / ("rub_test_cli_" + std::to_string(getpid()));
+  fs::create_directories(d);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, (d / "out").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, (d / "err").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<std::string> all = {exe};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  REQUIRE(posix_spawn(&pid, exe, &actions, nullptr, argv.data(), environ) == 0);
+  posix_spawn_file_actions_destroy(&actions);
+  int status = 0;
+  REQUIRE(waitpid(pid, &status, 0) == pid);
+  REQUIRE(WIFEXITED(status));
+  return {WEXITSTATUS(status), slurp(d / "out"), slurp(d / "err")};
+}
+
+const std::string kExample = std::string(RUB_EXAMPLES_DIR) + "/jeffcott_snub.toml";
+
+}  // namespace
+
+TEST_CASE("--help and --version") {
+  for (const char* exe : {RUB_RUBTM, RUB_RUBHB}) {
+    CAPTURE(exe);
+    const Run h = run(exe, {"--help"});
+    CHECK(h.code == 0);
+    CHECK(h.out.find("Example:") != std::string::npos);
+    CHECK(h.out.find("--set") != std::string::npos);
+    CHECK(h.out.find("--check") != std::string::npos);
+    CHECK(h.out.find("-o [ --output ]") != std::string::npos);
+    const Run v = run(exe, {"--version"});
+    CHECK(v.code == 0);
+    CHECK(v.out.find("rub 0.") != std::string::npos);
+    CHECK(v.out.find("toml++") != std::string::npos);
+  }
+  CHECK(run(RUB_RUBTM, {"--help"}).out.find("--restart") != std::string::npos);
+  CHECK(run(RUB_RUBHB, {"--help"}).out.find("--restart") == std::string::npos);
+  const Run none = run(RUB_RUBTM, {});
+  CHECK(none.code == 2);
+  CHECK(none.err.find("no case file given") != std::string::npos);
+}
+
+TEST_CASE("--check prints the resolved case, writes nothing, and it loads back") {
+  const fs::path out = fs::temp_directory_path() / ("rub_test_cli_check_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  const Run r = run(RUB_RUBTM, {kExample, "--check", "-o", out.string(), "--set", "timedomain.dt_max=5e-5"});
+  CHECK(r.code == 0);
+  CHECK(r.err.find("the case is valid (nothing was run)") != std::string::npos);
+  CHECK(r.out.find("dt_max = 5e-05") != std::string::npos);
+  CHECK(r.out.find("dir = \"" + out.string() + "\"") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));  // nothing run, nothing written
+  const rub::Case a = rub::load_case_text(r.out, out.parent_path() / "resolved.toml");
+  CHECK(a.timedomain.dt_max == 5e-5);
+  CHECK(a.output.dir == out);
+  CHECK(run(RUB_RUBTM, {kExample, "--check", "--quiet"}).err.empty());
+}
+
+TEST_CASE("rubhb validates with --check; a harmonic-balance run says it is not available") {
+  CHECK(run(RUB_RUBHB, {kExample, "--check"}).code == 0);
+  CHECK(run(RUB_RUBHB, {kExample, "--check", "--set", "harmonic.harmonics=0"}).code == 2);
+  const Run r = run(RUB_RUBHB, {kExample});
+  CHECK(r.code == 1);
+  CHECK(r.err.find("not available yet") != std::string::npos);
+}
