@@ -163,9 +163,7 @@ def plot_frf(outdir, plotdir, channels, title):
     if os.path.exists(summary):
         with open(summary) as f:
             s = json.load(f)
-        tp = s.get("turning_points", [])
-        if isinstance(tp, list):
-            turning = tp
+        turning = [{"omega": w} for w in s.get("turning_point_omegas", []) if w is not None]
     made = []
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.8))
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]

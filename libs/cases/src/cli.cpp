@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "rub/cases/case.hpp"
+#include "rub/cases/harmonic_job.hpp"
 #include "rub/cases/point_file.hpp"
 #include "rub/cases/transient_job.hpp"
 #include "rub/cases/version.hpp"
@@ -88,9 +89,16 @@ int run(App app, const po::variables_map& vm, const std::vector<std::string>& se
     return 0;
   }
   if (app == App::rubhb) {
-    std::cerr << name << ": the harmonic-balance solver is not available yet; nothing was run "
-                         "(use --check to validate the case)\n";
-    return 1;
+    HarmonicJobOptions job;
+    job.quiet = vm.count("quiet") > 0;
+    job.progress = !job.quiet && isatty(STDOUT_FILENO);
+    const HarmonicJobResult result = run_harmonic_job(c, job);
+    if (!job.quiet || result.exit_code != 0) {
+      std::ostream& out = result.exit_code == 0 ? std::cout : std::cerr;
+      out << name << ": " << result.summary.brief() << "; results in " << c.output.dir.string()
+          << "\n";
+    }
+    return result.exit_code;
   }
 
   TransientJobOptions job;
