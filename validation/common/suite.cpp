@@ -93,7 +93,10 @@ std::string json_text(const std::filesystem::path& json, const std::string& key)
 bool plot(const std::vector<std::string>& args) {
   std::string cmd = "/usr/bin/python3 ";
   cmd += shell_quote((source_dir() / "scripts/rubplot.py").string());
-  for (const auto& a : args) cmd += " " + shell_quote(a);
+  for (const auto& a : args) {
+    cmd += ' ';
+    cmd += shell_quote(a);
+  }
   cmd += " > /dev/null";
   const int rc = std::system(cmd.c_str());
   if (rc != 0) std::cerr << "validation: plotting failed (" << cmd << ")\n";
