@@ -73,3 +73,46 @@ class StepLimiter final : public Element {
 };
 
 }  // namespace rub::test
+
+namespace rub::test {
+
+// A force-free element with a history: the largest |q| over the states the
+// marcher committed, and how many commits there were. A trial always holds
+// max(committed peak, |q|) and count + 1, so a rejected step leaves no trace
+// only if the marcher commits trials on accepted steps alone.
+class PeakTracker final : public Element {
+ public:
+  struct Peak final : History {
+    double peak = 0.0, count = 0.0;
+    std::unique_ptr<History> clone() const override { return std::make_unique<Peak>(*this); }
+    void assign(const History& o) override { *this = static_cast<const Peak&>(o); }
+    void save(std::vector<double>* out) const override { out->insert(out->end(), {peak, count}); }
+    void load(std::span<const double> in) override { peak = in[0], count = in[1]; }
+  };
+  explicit PeakTracker(Index dof) : dof_{dof} {}
+  std::span<const Index> dofs() const override { return dof_; }
+  Traits traits() const override {
+    Traits t;
+    t.has_history = true;
+    return t;
+  }
+  std::unique_ptr<History> initial_history() const override { return std::make_unique<Peak>(); }
+  Status evaluate(const Step&, ConstVec q, ConstVec, const History* committed, Vec force, Mat* dfdq,
+                  Mat* dfdv, History* trial) const override {
+    force.setZero();
+    if (dfdq) dfdq->setZero();
+    if (dfdv) dfdv->setZero();
+    if (trial) {
+      const auto& c = static_cast<const Peak&>(*committed);
+      auto& t = static_cast<Peak&>(*trial);
+      t.peak = std::max(c.peak, std::abs(q[0]));
+      t.count = c.count + 1.0;
+    }
+    return Status::ok;
+  }
+
+ private:
+  std::array<Index, 1> dof_;
+};
+
+}  // namespace rub::test

@@ -321,3 +321,34 @@ TEST_CASE("fixed steps restart exactly and keep their factorisation (shooting)")
   CHECK(r2.factorizations == 0);  // the cached S(h) is reused
   CHECK((m.q() - q1).lpNorm<Eigen::Infinity>() == 0.0);
 }
+
+TEST_CASE("element histories are committed on accepted steps only") {
+  ChainCase cc;
+  PeakTracker tracker(2);
+  std::vector<const Element*> elements = raw(cc.elements);
+  elements.push_back(&tracker);
+  const auto schedule = constant_speed(2.0 * pi * 14.0);
+  MarcherOptions o;
+  o.tolerance = 1e-6;
+  o.dt_max = 2e-3;
+  Marcher m(cc.model, elements, *schedule, o);
+  m.set_state(0.0, start(0.0, 0.0, 0.0), start(0.0, 0.0, 0.0));
+  double peak = 0.0;
+  const auto r = m.advance_to(0.3, [&](const MarchPoint&, const MarchPoint& to) {
+    peak = std::max(peak, std::abs((*to.q)[2]));
+  });
+  REQUIRE(r.ok());
+  CHECK(r.rejected_steps > 0);
+  const auto* h = dynamic_cast<const PeakTracker::Peak*>(m.history(elements.size() - 1));
+  REQUIRE(h != nullptr);
+  CHECK(h->count == r.steps);
+  CHECK(h->peak == peak);
+  CHECK(m.history(0) == nullptr);
+  // The history travels with the checkpoint.
+  Marcher copy(cc.model, elements, *schedule, o);
+  copy.restore(m.save());
+  const auto* hc = dynamic_cast<const PeakTracker::Peak*>(copy.history(elements.size() - 1));
+  REQUIRE(hc != nullptr);
+  CHECK(hc->count == h->count);
+  CHECK(hc->peak == h->peak);
+}
