@@ -149,9 +149,10 @@ bool StepSolver::condensed_correction(const StepInput& in, const Factorization& 
     }
   auto rhs = rhs_a_.head(na);
   for (Index i = 0; i < na; ++i) rhs[i] = -r_[active_[static_cast<size_t>(i)]];
-  const Eigen::VectorXd dza = Eigen::PartialPivLU<Eigen::MatrixXd>(taa).solve(rhs);
+  small_lu_.compute(taa);  // allocates only when the number of active DOFs changes
+  dza_ = small_lu_.solve(rhs);
   auto u = u_.head(na);
-  u.noalias() = gaa * dza;
+  u.noalias() = gaa * dza_;
   dz_ = -r_;
   for (Index k = 0; k < na; ++k) dz_ += (w * u[k]) * wb.col(active_[static_cast<size_t>(k)]);
   for (Index zi : active_) apos_[static_cast<size_t>(zi)] = -1;

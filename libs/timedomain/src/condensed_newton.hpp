@@ -69,6 +69,8 @@ class StepSolver {
   // After a converged solve: the step end x, and the B-space forces g at x.
   const Eigen::VectorXd& x() const { return x_; }
   const Eigen::VectorXd& g() const { return g_; }
+  // The step's qa = q_n + h v_n + h^2 (1/2 - beta) a_n, so a_{n+1} = (x - qa) / (beta h^2).
+  const Eigen::VectorXd& qa() const { return qa_; }
   // The constant linear force C_c v + K_c q (+ the model's speed-dependent
   // stiffness) at the solution of solve_condensed: one product with the
   // factorisation's force_derivative when it has one, else computed afresh.
@@ -102,7 +104,8 @@ class StepSolver {
   Eigen::VectorXd z_, zl_, vb_, g_, r_, dz_, xb_;
   std::vector<Index> active_, apos_;
   Eigen::MatrixXd gaa_, taa_;
-  Eigen::VectorXd u_, rhs_a_;
+  Eigen::VectorXd u_, rhs_a_, dza_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> small_lu_;
 };
 
 }  // namespace rub::detail

@@ -296,8 +296,7 @@ MarcherSummary Marcher::Impl::advance_to(double t_end, const StepObserver& on_st
     // The step end.
     const Eigen::VectorXd& x = solver->x();
     const double ca = 1.0 / (coef.beta * h * h);
-    const Eigen::VectorXd qa = q + h * v + (h * h * (0.5 - coef.beta)) * a;
-    a1 = ca * (x - qa);
+    a1 = ca * (x - solver->qa());
     v1 = v + h * ((1.0 - coef.gamma) * a + coef.gamma * a1);
     int new_events = 0;
     bool force_jump = false;
