@@ -15,7 +15,8 @@ add_dependencies(test_corpus rubtm)
 # The transient job (needs the marcher); includes the private history writer header.
 rub_add_test(test_transient_job SOURCES test_transient_job.cpp LIBS rub::cases util TIMEOUT 300)
 target_include_directories(test_transient_job PRIVATE ${PROJECT_SOURCE_DIR}/libs/cases/src)
-target_compile_definitions(test_transient_job PRIVATE RUB_RUBTM="$<TARGET_FILE:rubtm>")
+target_compile_definitions(test_transient_job PRIVATE RUB_RUBTM="$<TARGET_FILE:rubtm>"
+                                                      RUB_EXAMPLES_DIR="${_examples}")
 add_dependencies(test_transient_job rubtm)
 
 rub_add_test(test_cli SOURCES test_cli.cpp LIBS rub::cases)

@@ -302,6 +302,33 @@ fft_end = 4.999
   CHECK(f.rows[20][1] < 1e-4 * amplitude);
 }
 
+TEST_CASE("the Jeffcott example without contact reaches the closed-form unbalance response") {
+  // Clearance out of reach: m x'' + c x' + k x = m e W^2 (cos W t, sin W t),
+  // c = beta k = 300 N s/m; |x| = m e W^2 / sqrt((k - m W^2)^2 + (c W)^2) = 1.6914e-4 m.
+  const fs::path d = scratch("jeffcott");
+  rub::LoadOptions o;
+  o.purpose = rub::CasePurpose::transient;
+  o.output_dir = d;
+  o.overrides = {"element.2.clearance=1.0", "timedomain.duration=1.0", "timedomain.tolerance=1e-8",
+                 "output.fft_start=0.5"};
+  const rub::Case c = rub::load_case(fs::path(RUB_EXAMPLES_DIR) / "jeffcott_snub.toml", o);
+  REQUIRE(rub::run_transient_job(c, {}).exit_code == 0);
+  const Table h = read_csv(d / "history.csv");
+  const double W = 280.0, expected = 5e-4 * W * W / std::hypot(1e6 - 10.0 * W * W, 300.0 * W);
+  double lo = 1.0, hi = 0.0;
+  for (const auto& row : h.rows) {
+    CHECK(row[1] == doctest::Approx(W * row[0]).epsilon(1e-14));  // theta
+    CHECK(row[2] == W);                                           // omega
+    if (row[0] < 0.6) continue;  // the free transient decays as exp(-15 t)
+    const double r = std::hypot(row[h.column("disk.x")], row[h.column("disk.y")]);
+    lo = std::min(lo, r);
+    hi = std::max(hi, r);
+  }
+  CHECK(lo == doctest::Approx(expected).epsilon(1e-3));  // a circular orbit ...
+  CHECK(hi == doctest::Approx(expected).epsilon(1e-3));  // ... of the closed-form radius
+  for (const auto& row : h.rows) CHECK(row[h.column("element.2:normal_force")] == 0.0);
+}
+
 TEST_CASE("a step collapse stops the run with exit 1; what was written stays valid") {
   const fs::path d = scratch("collapse");
   // The error tolerance cannot be met with steps of at least dt_min = dt_max / 2.
