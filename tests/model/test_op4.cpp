@@ -117,7 +117,7 @@ TEST_CASE("bad OUTPUT4 files name the file and the line") {
                  "b.op4: byte 0: record of 24 bytes runs past the end"));
 }
 
-TEST_CASE("binary OUTPUT4: little-endian dense and sparse, big-endian BIGMAT and single") {
+TEST_CASE("binary OUTPUT4: little/big endian, 32/64-bit, dense, sparse, BIGMAT, single") {
   const auto little = test::data_dir() / "chain4_bin.op4";
   CHECK(Eigen::MatrixXd(read_op4(little, "KAA")) == reference_stiffness());
   const SparseMatrix m_ascii = read_op4(test::data_dir() / "chain4.op4", "MAA");
@@ -129,6 +129,10 @@ TEST_CASE("binary OUTPUT4: little-endian dense and sparse, big-endian BIGMAT and
   CHECK(m_single.coeff(0, 0) == static_cast<double>(1.333333f));
   CHECK(m_single.coeff(2, 1) == 0.125);
   CHECK(m_single.nonZeros() == m_ascii.nonZeros());
+  // 64-bit words (8-byte integers, 16-byte name), sparse strings.
+  const auto wide = test::data_dir() / "chain4_bin64.op4";
+  CHECK(Eigen::MatrixXd(read_op4(wide, "KAA")) == reference_stiffness());
+  CHECK(Eigen::MatrixXd(read_op4(wide, "MAA")) == Eigen::MatrixXd(m_ascii));
 }
 
 TEST_CASE("bad binary OUTPUT4 files name the byte") {

@@ -72,4 +72,5 @@ TEST_CASE("truncated and corrupted files give a matrix or an InputError") {
   hammer("chain4_sparse.op4", [](const auto& p) { read_op4(p, "KAA"); });
   hammer("chain4_bin.op4", [](const auto& p) { read_op4(p, "MAA"); });
   hammer("chain4_bin_be.op4", [](const auto& p) { read_op4(p, "MAA"); });
+  hammer("chain4_bin64.op4", [](const auto& p) { read_op4(p, "MAA"); });
 }

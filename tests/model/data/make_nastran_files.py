@@ -170,12 +170,15 @@ def record(endian, payload):
     return n + payload + n
 
 
-def op4_binary(name, mat, n, form, mtype, endian="<", sparse=False, bigmat=False):
-    """Fortran unformatted records with 4-byte markers and 4-byte integers."""
-    real = "d" if mtype == 2 else "f"
-    wper = 2 if mtype == 2 else 1  # 4-byte words per value
-    out = record(endian, struct.pack(endian + "4i8s", n, -n if bigmat else n, form, mtype,
-                                     name.ljust(8).encode()))
+def op4_binary(name, mat, n, form, mtype, endian="<", sparse=False, bigmat=False, bit64=False):
+    """Fortran unformatted records with 4-byte markers and 4-byte integers (8-byte
+    integers, words and a 16-byte name when bit64)."""
+    real = "d" if mtype == 2 or bit64 else "f"
+    wper = 2 if mtype == 2 and not bit64 else 1  # words per value
+    ifmt = "q" if bit64 else "i"
+    out = record(endian, struct.pack(endian + "4" + ifmt + ("16s" if bit64 else "8s"), n,
+                                     -n if bigmat else n, form, mtype,
+                                     name.ljust(16 if bit64 else 8).encode()))
     for j in range(n):
         rows = [i for i in range(n) if (i, j) in mat]
         if not rows:
@@ -183,7 +186,7 @@ def op4_binary(name, mat, n, form, mtype, endian="<", sparse=False, bigmat=False
         if not sparse:
             r0, r1 = rows[0], rows[-1]
             vals = [float(mat.get((i, j), "0")) for i in range(r0, r1 + 1)]
-            body = struct.pack(endian + "3i", j + 1, r0 + 1, wper * len(vals))
+            body = struct.pack(endian + "3" + ifmt, j + 1, r0 + 1, wper * len(vals))
             body += struct.pack(endian + "%d%s" % (len(vals), real), *vals)
         else:
             strings = []
@@ -197,15 +200,15 @@ def op4_binary(name, mat, n, form, mtype, endian="<", sparse=False, bigmat=False
             for s in strings:
                 L = wper * len(s)
                 if bigmat:
-                    data += struct.pack(endian + "2i", L + 1, s[0] + 1)
+                    data += struct.pack(endian + "2" + ifmt, L + 1, s[0] + 1)
                     words += L + 2
                 else:
-                    data += struct.pack(endian + "i", (s[0] + 1) + ((L + 1) << 16))
+                    data += struct.pack(endian + ifmt, (s[0] + 1) + ((L + 1) << 16))
                     words += L + 1
                 data += struct.pack(endian + "%d%s" % (len(s), real), *[float(mat[(i, j)]) for i in s])
-            body = struct.pack(endian + "3i", j + 1, 0, words) + data
+            body = struct.pack(endian + "3" + ifmt, j + 1, 0, words) + data
         out += record(endian, body)
-    out += record(endian, struct.pack(endian + "3i", n + 1, 1, wper) +
+    out += record(endian, struct.pack(endian + "3" + ifmt, n + 1, 1, wper) +
                   struct.pack(endian + real, 2 ** 0.5))
     return out
 
@@ -215,3 +218,5 @@ def op4_binary(name, mat, n, form, mtype, endian="<", sparse=False, bigmat=False
 (HERE / "chain4_bin_be.op4").write_bytes(op4_binary("KAA", full(K), 4, 6, 2, ">", sparse=True,
                                                     bigmat=True) +
                                          op4_binary("MAA", full(M), 4, 6, 1, ">"))
+(HERE / "chain4_bin64.op4").write_bytes(op4_binary("KAA", full(K), 4, 6, 2, sparse=True, bit64=True) +
+                                        op4_binary("MAA", full(M), 4, 6, 1, bit64=True))
