@@ -124,6 +124,12 @@ TEST_CASE("save and restore continue to the same result as an uninterrupted run"
   const double scale = whole.q().lpNorm<Eigen::Infinity>();
   CHECK((second.q() - whole.q()).lpNorm<Eigen::Infinity>() <= 1e-9 * scale);
   CHECK((second.v() - whole.v()).lpNorm<Eigen::Infinity>() <= 1e-9 * whole.v().lpNorm<Eigen::Infinity>());
+
+  // A checkpoint of another element set, or a cut one, is refused.
+  Marcher other(cc.model, {cc.elements[0].get()}, *schedule, o);
+  CHECK_THROWS_WITH_AS(other.restore(checkpoint), doctest::Contains("checkpoint"), InputError);
+  std::vector<double> cut(checkpoint.begin(), checkpoint.end() - 3);
+  CHECK_THROWS_WITH_AS(second.restore(cut), doctest::Contains("checkpoint"), InputError);
 }
 
 TEST_CASE("a stiff contact with too large a dt_min is a step collapse, the state kept") {

@@ -411,17 +411,18 @@ void Marcher::restore(std::span<const double> s) {
   Impl& m = *impl_;
   size_t k = 0;
   auto take = [&]() {
-    RUB_DEMAND(k < s.size(), "restore: the checkpoint is truncated");
+    if (k >= s.size()) throw InputError("checkpoint: truncated");
     return s[k++];
   };
   auto take_vec = [&](Eigen::VectorXd& x) {
     for (Index i = 0; i < x.size(); ++i) x[i] = take();
   };
-  RUB_DEMAND(take() == kCheckpointVersion, "restore: not a marcher checkpoint of this version");
-  RUB_DEMAND(take() == static_cast<double>(m.model.size()) &&
-                 take() == static_cast<double>(m.linear->nb()) &&
-                 take() == static_cast<double>(m.slots.size()),
-             "restore: the checkpoint is of another model or element set");
+  if (take() != kCheckpointVersion) throw InputError("checkpoint: not a marcher checkpoint of this version");
+  const double n_dofs = take(), n_b = take(), n_slots = take();
+  if (n_dofs != static_cast<double>(m.model.size()) ||
+      n_b != static_cast<double>(m.linear->nb()) ||
+      n_slots != static_cast<double>(m.slots.size()))
+    throw InputError("checkpoint: written for another model or element set");
   m.t = take();
   m.instant.t = take();
   m.instant.theta = take();
@@ -436,7 +437,7 @@ void Marcher::restore(std::span<const double> s) {
   m.factorizations = static_cast<long>(take());
   m.events = static_cast<long>(take());
   m.wall = take();
-  RUB_DEMAND(k + 4 <= s.size(), "restore: the checkpoint is truncated");
+  if (k + 4 > s.size()) throw InputError("checkpoint: truncated");
   m.controller.load(s.data() + k);
   k += 4;
   m.reset_histories();
@@ -447,15 +448,16 @@ void Marcher::restore(std::span<const double> s) {
     take_vec(e.f_committed);
     e.f = e.f_committed;
     const double len = take();
-    RUB_DEMAND((len >= 0.0) == (e.committed != nullptr), "restore: element history mismatch");
+    if ((len >= 0.0) != (e.committed != nullptr))
+      throw InputError("checkpoint: element histories differ from " + e.element->describe());
     if (len > 0.0) {
       const size_t n = static_cast<size_t>(len);
-      RUB_DEMAND(k + n <= s.size(), "restore: the checkpoint is truncated");
+      if (k + n > s.size()) throw InputError("checkpoint: truncated");
       e.committed->load(s.subspan(k, n));
       k += n;
     }
   }
-  RUB_DEMAND(k == s.size(), "restore: the checkpoint has trailing data");
+  if (k != s.size()) throw InputError("checkpoint: trailing data");
   m.init_status = Status::ok;
   if (m.linear->speed_dependent() && m.linear->omega_ref() != omega_ref) m.refresh(omega_ref);
 }

@@ -8,7 +8,7 @@
 namespace rub::detail {
 
 StepController::StepController(const MarcherOptions& options) : o_(options) {
-  dt_event_ = o_.dt_event > 0.0 ? o_.dt_event : o_.dt_max / 8.0;
+  dt_event_ = std::max(o_.dt_event > 0.0 ? o_.dt_event : o_.dt_max / 8.0, o_.dt_min);
   max_level_ = 0;
   while (step_at(max_level_ + 1) >= o_.dt_min * (1.0 - 1e-12) && max_level_ < 1000) ++max_level_;
   event_level_ = 0;

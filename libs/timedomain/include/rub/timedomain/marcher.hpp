@@ -128,7 +128,10 @@ class Marcher {
   const History* history(size_t element) const;
 
   // Complete marcher state (time, q, v, a, step size, histories, counters) for
-  // checkpoints; restore() continues exactly where save() left off.
+  // checkpoints; restore() continues exactly where save() left off. restore()
+  // throws InputError ("checkpoint: ...") for a state that is not a checkpoint of
+  // a marcher on the same model and elements; the marcher is then unusable until
+  // the next set_state().
   std::vector<double> save() const;
   void restore(std::span<const double> state);
 
