@@ -49,6 +49,29 @@ inline double window_max_abs(const std::vector<double>& t, const std::vector<dou
   return m;
 }
 
+// Largest x (signed) over the rows with t >= t_from, refined by the vertex of the parabola
+// through the largest row and its two neighbours (error O(dt^3) instead of O(dt^2)).
+inline double window_peak(const std::vector<double>& t, const std::vector<double>& x,
+                          double t_from) {
+  size_t best = t.size();
+  for (size_t j = 0; j < t.size(); ++j)
+    if (t[j] >= t_from && (best == t.size() || x[j] > x[best])) best = j;
+  if (best == t.size()) throw std::runtime_error("fourier: no rows in the window");
+  if (best == 0 || best + 1 == t.size()) return x[best];
+  const double ym = x[best - 1], y0 = x[best], yp = x[best + 1];
+  const double curv = ym - 2 * y0 + yp;
+  if (curv >= 0) return y0;
+  return y0 - 0.125 * (yp - ym) * (yp - ym) / curv;
+}
+
+// Largest |x| over the rows with t >= t_from, parabola-refined as window_peak.
+inline double window_peak_abs(const std::vector<double>& t, const std::vector<double>& x,
+                              double t_from) {
+  std::vector<double> minus(x.size());
+  for (size_t j = 0; j < x.size(); ++j) minus[j] = -x[j];
+  return std::max(window_peak(t, x, t_from), window_peak(t, minus, t_from));
+}
+
 // Times at which x crosses `level` upwards, by linear interpolation between rows.
 inline std::vector<double> upward_crossings(const std::vector<double>& t,
                                             const std::vector<double>& x, double level) {
