@@ -3,10 +3,12 @@
 //   - the receptance X = (K - w^2 M + i w C)^-1 F, solved here with Eigen (reference);
 //   - rubhb: a continuation over 1..22 rad/s through all three resonances, amplitude (frf.csv)
 //     and phase (points/NNNN.toml) at every point, tolerance 1e-8 relative;
-//   - rubtm: the steady state from rest at three speeds, the first harmonic from a DFT over
-//     whole periods of history.csv, tolerance 1e-3 relative (amplitude and phase together:
-//     |c1 - X| / |X|). What limits it: the step-size error of the marcher (tolerance 1e-9,
-//     dt <= T/64) and the residual transient (exp(-0.26 t) from rest, t >= 60 s: < 2e-7).
+//   - rubtm: the steady state from rest at three speeds (nine in the long variant), the
+//     first harmonic from a DFT over the last 10 whole periods of history.csv, tolerance 1e-3
+//     relative (amplitude and phase together: |c1 - X| / |X|). What limits it: the step-size
+//     error of the marcher (tolerance 1e-9, dt <= T/64; measured 1e-6 at 2.5 rad/s growing to
+//     3e-5 at 17.6 rad/s) and the residual transient (exp(-0.26 t) from rest, t >= 60 s at
+//     the start of the DFT window: < 2e-7).
 // A wrong sign of the damping, a conjugated phase or a factor of two in M, K, C or F would
 // each move the complex first harmonic far outside these tolerances.
 #include <doctest/doctest.h>
@@ -28,8 +30,20 @@ using namespace rub::validation;
 namespace fs = std::filesystem;
 using cd = std::complex<double>;
 
+#ifndef RUB_VALIDATION_LONG
+#define RUB_VALIDATION_LONG 0
+#endif
+
 namespace {
 
+// The long variant (validation_linear_long, label `long`) runs rubtm at nine speeds, three of
+// them on the undamped natural frequencies, and writes into validation-out/linear_long.
+constexpr bool kLong = RUB_VALIDATION_LONG;
+const std::string kSuite = kLong ? "linear_long" : "linear";
+const std::vector<double> kSpeeds =
+    kLong ? std::vector<double>{1.5, 2.5, 3.69417632, 6.0, 8.0, 9.72063141, 13.0, 17.61237405,
+                                21.0}
+          : std::vector<double>{2.5, 6.0, 9.7};
 const std::vector<std::string> kLabels = {"m1.x", "m2.x", "m3.x"};
 constexpr double kHbTolerance = 1e-8;  // rubhb vs receptance, relative
 constexpr double kTmTolerance = 1e-3;  // rubtm steady state vs receptance, relative
@@ -57,7 +71,7 @@ const fs::path kCase = case_path("linear", "chain3.toml");
 // Runs the rubhb continuation once per process; returns its output folder.
 const fs::path& hb_dir() {
   static const fs::path dir = [] {
-    const fs::path d = output_root() / "linear" / "hb";
+    const fs::path d = output_root() / kSuite / "hb";
     REQUIRE(run_rubhb({kCase.string(), "-o", d.string()}) == 0);
     return d;
   }();
@@ -113,14 +127,14 @@ TEST_CASE("linear chain: rubhb through three resonances against the receptance")
   CHECK(peaks == 3);
 }
 
-TEST_CASE("linear chain: rubtm steady state at three speeds against the receptance") {
+TEST_CASE("linear chain: rubtm steady state at several speeds against the receptance") {
   const fs::path dir = hb_dir();
   std::vector<std::vector<double>> rows[3];
-  for (double w : {2.5, 6.0, 9.7}) {
+  for (double w : kSpeeds) {
     const double T = 2 * M_PI / w;
     const int per_period = 64;
-    const int periods = static_cast<int>(std::ceil(60.0 / T));
-    const fs::path out = output_root() / "linear" / ("tm_w" + num(w));
+    const int periods = static_cast<int>(std::ceil(60.0 / T)) + 10;  // settle, then 10
+    const fs::path out = output_root() / kSuite / ("tm_w" + num(w));
     REQUIRE(run_rubtm({kCase.string(), "-o", out.string(), "--set", "speed.omega=" + num(w),
                        "--set", "timedomain.duration=" + num(periods * T), "--set",
                        "timedomain.dt_max=" + num(T / per_period), "--set",
@@ -146,7 +160,7 @@ TEST_CASE("linear chain: rubtm steady state at three speeds against the receptan
       const double w = 1.0 + 21.0 * j / 60.0;
       analytic.push_back({w, std::abs(receptance(w)(static_cast<Eigen::Index>(i)))});
     }
-    const fs::path base = output_root() / "linear";
+    const fs::path base = output_root() / kSuite;
     const std::string col = kLabels[i] + ":h1";
     write_table(base / ("receptance_" + kLabels[i] + ".csv"), {"omega", col}, analytic);
     write_table(base / ("rubtm_" + kLabels[i] + ".csv"), {"omega", col}, rows[i]);
