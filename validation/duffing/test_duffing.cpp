@@ -30,7 +30,21 @@
 using namespace rub::validation;
 namespace fs = std::filesystem;
 
+#ifndef RUB_VALIDATION_LONG
+#define RUB_VALIDATION_LONG 0
+#endif
+
 namespace {
+
+// The long variant (validation_duffing_long, label `long`): five speeds on both branches and
+// three seeds on the middle branch, lower-branch runs of 200 periods, into duffing_long/.
+constexpr bool kLong = RUB_VALIDATION_LONG;
+const std::string kSuite = kLong ? "duffing_long" : "duffing";
+const std::vector<double> kSpeeds =
+    kLong ? std::vector<double>{1.13, 1.16, 1.19, 1.22, 1.25} : std::vector<double>{1.16, 1.22};
+const std::vector<double> kMiddleSpeeds =
+    kLong ? std::vector<double>{1.15, 1.2, 1.25} : std::vector<double>{1.2};
+constexpr int kLowerPeriods = kLong ? 200 : 120;
 
 constexpr double kTolerance = 1e-4;        // TM vs HB first harmonic, relative
 constexpr double kBranchTolerance = 1e-3;  // seeded-unstable end state vs a stable branch
@@ -53,7 +67,7 @@ struct Hb {
 const Hb& hb() {
   static const Hb h = [] {
     Hb r;
-    r.dir = output_root() / "duffing" / "hb";
+    r.dir = output_root() / kSuite / "hb";
     REQUIRE(run_rubhb({kCase.string(), "-o", r.dir.string()}) == 0);
     r.frf = read_table(r.dir / "frf.csv");
     const auto& st = r.frf["stable"];
@@ -115,7 +129,7 @@ double tm_h1(size_t row, bool seeded, int periods, const std::string& name) {
   const Hb& h = hb();
   const double w = h.frf["omega"][row];
   const double T = 2 * M_PI / w;
-  const fs::path out = output_root() / "duffing" / name;
+  const fs::path out = output_root() / kSuite / name;
   std::vector<std::string> args = {kCase.string(), "-o", out.string(),
                                    "--set", "speed.omega=" + num(w),
                                    "--set", "timedomain.duration=" + num(periods * T),
@@ -140,7 +154,7 @@ void check_branch(Branch branch, double w_target) {
   const double w = hb().frf["omega"][row];
   const double ref = hb().frf["q1:h1"][row];
   REQUIRE(hb().frf["stable"][row] == 1.0);
-  const double h1 = tm_h1(row, upper, upper ? 40 : 120,
+  const double h1 = tm_h1(row, upper, upper ? 40 : kLowerPeriods,
                           std::string(upper ? "tm_upper_w" : "tm_lower_w") + num(w_target));
   const double err = std::abs(h1 - ref) / ref;
   std::cout << "duffing: rubtm " << (upper ? "upper (seeded)" : "lower (from rest)")
@@ -151,7 +165,7 @@ void check_branch(Branch branch, double w_target) {
 }
 
 void draw(const std::string& file) {
-  const fs::path base = output_root() / "duffing";
+  const fs::path base = output_root() / kSuite;
   std::vector<std::string> args = {"--overlay-frf", hb().dir.string(), "--channel", "q1",
                                    "--column", "h1", "--title",
                                    "Duffing: rubhb H=9 (solid stable, dashed unstable), rubtm",
@@ -187,28 +201,30 @@ TEST_CASE("duffing: rubhb continues through both folds, middle branch unstable")
 }
 
 TEST_CASE("duffing: rubtm on both stable branches within 1e-4 of rubhb") {
-  for (double w : {1.16, 1.22}) {
+  for (double w : kSpeeds) {
     check_branch(Branch::lower, w);
     check_branch(Branch::upper, w);
   }
 }
 
 TEST_CASE("duffing: a transient seeded on the unstable middle branch leaves it") {
-  const double w_target = 1.2;
-  const size_t row = nearest_row(Branch::middle, w_target);
-  const double w = hb().frf["omega"][row];
-  const double mid = hb().frf["q1:h1"][row];
-  REQUIRE(hb().frf["stable"][row] == 0.0);
-  const double h1 = tm_h1(row, true, 200, "tm_middle_w1.2");
-  const double upper = branch_h1(Branch::upper, w), lower = branch_h1(Branch::lower, w);
-  const double to_upper = std::abs(h1 - upper) / upper, to_lower = std::abs(h1 - lower) / lower;
-  std::cout << "duffing: seeded on the middle branch at omega " << w << " (h1 " << mid
-            << "): ends at h1 " << h1 << ", " << std::abs(h1 - mid) / mid
-            << " from the middle value; stable branches " << upper << " (rel " << to_upper
-            << "), " << lower << " (rel " << to_lower << ", tol " << kBranchTolerance << ")\n";
-  CHECK(std::abs(h1 - mid) / mid > 0.1);
-  CHECK(std::min(to_upper, to_lower) <= kBranchTolerance);
-  g_middle_seed.push_back({w, mid});
-  g_middle.push_back({w, h1});
+  for (double w_target : kMiddleSpeeds) {
+    const size_t row = nearest_row(Branch::middle, w_target);
+    const double w = hb().frf["omega"][row];
+    const double mid = hb().frf["q1:h1"][row];
+    REQUIRE(hb().frf["stable"][row] == 0.0);
+    const double h1 = tm_h1(row, true, 200, "tm_middle_w" + num(w_target));
+    const double upper = branch_h1(Branch::upper, w), lower = branch_h1(Branch::lower, w);
+    const double to_upper = std::abs(h1 - upper) / upper;
+    const double to_lower = std::abs(h1 - lower) / lower;
+    std::cout << "duffing: seeded on the middle branch at omega " << w << " (h1 " << mid
+              << "): ends at h1 " << h1 << ", " << std::abs(h1 - mid) / mid
+              << " from the middle value; stable branches " << upper << " (rel " << to_upper
+              << "), " << lower << " (rel " << to_lower << ", tol " << kBranchTolerance << ")\n";
+    CHECK(std::abs(h1 - mid) / mid > 0.1);
+    CHECK(std::min(to_upper, to_lower) <= kBranchTolerance);
+    g_middle_seed.push_back({w, mid});
+    g_middle.push_back({w, h1});
+  }
   draw("duffing_h1.png");
 }
