@@ -195,3 +195,27 @@ TEST_CASE("Newmark average acceleration conserves the energy of an undamped line
   m.advance_to(2.0);
   CHECK(energy(m.q(), m.v()) < e0 * (1.0 - 1e-6));
 }
+
+TEST_CASE("spectral radius at high frequency is rho_inf") {
+  // A mode with w h = 1e4: its amplitude sqrt(q^2 + (v/w)^2) shrinks by rho_inf
+  // per step (Newmark: kept exactly). The roots at infinity are multiple and
+  // beat, so the mean rate is taken over steps 100..800.
+  const double w = 1.0e4;
+  const LinearModel model = oscillator(1.0, w * w);
+  const auto schedule = constant_speed(0.0);
+  auto amplitude = [&](const Marcher& m) { return std::hypot(m.q()[0], m.v()[0] / w); };
+  for (Scheme s : kSchemes)
+    for (double rho : {0.6, 0.8}) {
+      Marcher m(model, {}, *schedule, fixed(s, 1.0, rho));
+      m.set_state(0.0, Eigen::VectorXd::Ones(1), Eigen::VectorXd::Zero(1));
+      REQUIRE(m.advance_to(100.0).ok());
+      const double a100 = amplitude(m);
+      REQUIRE(m.advance_to(800.0).ok());
+      const double rate = std::pow(amplitude(m) / a100, 1.0 / 700.0);
+      INFO("scheme " << int(s) << " rho_inf " << rho);
+      if (s == Scheme::newmark)
+        CHECK(rate == doctest::Approx(1.0).epsilon(1e-9));
+      else
+        CHECK(rate == doctest::Approx(rho).epsilon(5e-3));
+    }
+}

@@ -207,26 +207,27 @@ Factorization::Factorization(const SparseMatrix& s, bool dense, bool symmetric,
       kind_ = Kind::dense_ldlt;
       ldlt_.compute(d);
       ok_ = ldlt_.info() == Eigen::Success && (ldlt_.vectorD().array() != 0.0).all();
-      if (ok_) w_ = ldlt_.solve(e);
+      if (ok_ && nb > 0) w_ = ldlt_.solve(e);
     } else {
       kind_ = Kind::dense_lu;
       lu_.compute(d);
       ok_ = (lu_.matrixLU().diagonal().array() != 0.0).all();
-      if (ok_) w_ = lu_.solve(e);
+      if (ok_ && nb > 0) w_ = lu_.solve(e);
     }
   } else if (symmetric) {
     kind_ = Kind::sparse_ldlt;
     sldlt_.compute(s);
     ok_ = sldlt_.info() == Eigen::Success;
-    if (ok_) w_ = sldlt_.solve(e);
+    if (ok_ && nb > 0) w_ = sldlt_.solve(e);
   } else {
     kind_ = Kind::sparse_lu;
     slu_.analyzePattern(s);
     slu_.factorize(s);
     ok_ = slu_.info() == Eigen::Success;
-    if (ok_) w_ = slu_.solve(e);
+    if (ok_ && nb > 0) w_ = slu_.solve(e);
   }
   if (!ok_) return;
+  if (nb == 0) w_.resize(n, 0);  // no non-linear DOFs: nothing to solve for
   ok_ = w_.allFinite();
   wb_.resize(nb, nb);
   for (Index i = 0; i < nb; ++i) wb_.row(i) = w_.row(b[static_cast<size_t>(i)]);
