@@ -196,6 +196,7 @@ TEST_CASE("duffing: rubhb continues through both folds, middle branch unstable")
   CHECK(w_fold_down > 1.05);
   CHECK(w_fold_down < w_fold_up - 0.1);
   CHECK(h.frf["omega"].back() == doctest::Approx(1.6).epsilon(1e-12));
+  CHECK(json_number(h.dir / "summary.json", "turning_points") == 2);
   // H = 9 is converged: the highest harmonic is negligible against the first everywhere.
   for (size_t r = 0; r < h.frf.rows(); ++r) CHECK(h.frf["q1:h9"][r] <= 1e-6 * h.frf["q1:h1"][r]);
 }
