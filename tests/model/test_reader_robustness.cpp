@@ -34,7 +34,10 @@ void attempt(const std::function<void()>& read, Outcome* out) {
 void hammer(const std::string& file,
             const std::function<void(const std::filesystem::path&)>& read) {
   const std::string bytes = detail::read_bytes(test::data_dir() / file);
-  const auto path = test::scratch_dir() / ("mangled_" + file);
+  // Thousands of small files: in memory (tmpfs) where there is one.
+  const std::filesystem::path shm = "/dev/shm";
+  const auto dir = std::filesystem::is_directory(shm) ? shm : test::scratch_dir();
+  const auto path = dir / ("rub_mangled_" + std::to_string(::getpid()) + "_" + file);
   auto run = [&](const std::string& text, Outcome* out) {
     std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
     attempt([&] { read(path); }, out);
@@ -52,6 +55,7 @@ void hammer(const std::string& file,
                << " InputError; corrupted " << corrupted.ok << " ok / " << corrupted.input_errors
                << " InputError; other exceptions: " << truncated.other + corrupted.other << " "
                << truncated.first_other << corrupted.first_other);
+  std::filesystem::remove(path);
   CHECK(truncated.other == 0);
   CHECK(corrupted.other == 0);
   CHECK(truncated.input_errors > 0);
