@@ -88,9 +88,8 @@ TEST_CASE("jeffcott: synchronous full annular rub radius, closed form vs rubhb v
   REQUIRE(flipped.size() == 1);
   CHECK(std::abs(flipped[0] - r_ref) > 0.01 * r_ref);
   CHECK(std::abs(rub_lag(omega, flipped[0], -kMu) - lag_ref) > 0.1);
-  MESSAGE("jeffcott: closed form at " << omega << " rad/s: r = " << r_ref << " m, lag "
-                                      << lag_ref << " rad (reversed friction: r = "
-                                      << flipped[0] << ")");
+  MESSAGE("jeffcott: closed form at " << omega << " rad/s: r = " << r_ref << " m, lag " << lag_ref
+                                      << " rad (reversed friction: r = " << flipped[0] << ")");
 
   // rubhb, continued from 250 rad/s (no contact) to its last point at 400 rad/s (a single
   // point from the linear guess does not converge: see the report). Tolerance 1e-6
@@ -106,19 +105,18 @@ TEST_CASE("jeffcott: synchronous full annular rub radius, closed form vs rubhb v
   for (const std::string dof : {"disk.x", "disk.y"}) {
     const double h1 = frf[dof + ":h1"][last];
     const double err = std::abs(h1 - r_ref) / r_ref;
-    MESSAGE("jeffcott: rubhb " << dof << ":h1 " << h1 << " vs closed form " << r_ref
-                               << ", rel err " << err << " (tol 1e-6)");
+    MESSAGE("jeffcott: rubhb " << dof << ":h1 " << h1 << " vs closed form " << r_ref << ", rel err "
+                               << err << " (tol 1e-6)");
     CHECK(err < 1e-6);
-    for (int k = 2; k <= 5; ++k)
-      CHECK(frf[dof + ":h" + std::to_string(k)][last] < 1e-9 * r_ref);
+    for (int k = 2; k <= 5; ++k) CHECK(frf[dof + ":h" + std::to_string(k)][last] < 1e-9 * r_ref);
   }
   const double r_hb = frf["disk.x:h1"][last];
 
   // rubtm from rest for 1.2 s; the last 0.1 s (6 revolutions) must be a circle of radius
   // r_ref within 1e-3 (mean and spread) whirling synchronously at the lag within 1e-3 rad.
   const fs::path tm = out_dir("point_tm");
-  REQUIRE(run_rubtm({case_file().string(), "-o", tm.string(), "--set",
-                     "timedomain.duration=1.2"}) == 0);
+  REQUIRE(run_rubtm(
+              {case_file().string(), "-o", tm.string(), "--set", "timedomain.duration=1.2"}) == 0);
   const Table h = read_table(tm / "history.csv");
   double r_min = 1e9, r_max = 0.0, r_sum = 0.0, lag_err = 0.0;
   int n = 0;
@@ -136,14 +134,34 @@ TEST_CASE("jeffcott: synchronous full annular rub radius, closed form vs rubhb v
   const double tm_hb = std::abs(r_tm - r_hb) / r_hb;
   MESSAGE("jeffcott: rubtm steady orbit radius " << r_tm << " vs closed form " << r_ref
                                                  << ", rel err " << err_tm << " (tol 1e-3)");
-  MESSAGE("jeffcott: rubtm radius spread " << spread << " of r (tol 1e-3), lag error "
-                                           << lag_err << " rad (tol 1e-3)");
+  MESSAGE("jeffcott: rubtm radius spread " << spread << " of r (tol 1e-3), lag error " << lag_err
+                                           << " rad (tol 1e-3)");
   MESSAGE("jeffcott: rubtm vs rubhb radius rel err " << tm_hb << " (tol 1e-3)");
   CHECK(err_tm < 1e-3);
   CHECK(spread < 1e-3);
   CHECK(lag_err < 1e-3);
   CHECK(tm_hb < 1e-3);
   plot({tm.string(), "--title", "Jeffcott rotor on the ring at 400 rad/s (rubtm)"});
+
+  // The regularised friction law (radius = 0.05 m): the sliding speed of the rotor
+  // surface, Omega rho + r W = 20 m/s, is far above slip_velocity (1e-3 m/s), so
+  // s = tanh(...) = 1 and both solvers give the same orbit (tolerances as above).
+  const fs::path hb_reg = out_dir("point_hb_regularised"), tm_reg = out_dir("point_tm_regularised");
+  REQUIRE(run_rubhb({case_file().string(), "-o", hb_reg.string(), "--set", "element.2.radius=0.05",
+                     "--set", "harmonic.from_omega=250", "--set", "harmonic.to_omega=400"}) == 0);
+  const Table frf_reg = read_table(hb_reg / "frf.csv");
+  const double r_hb_reg = frf_reg["disk.x:h1"][frf_reg.rows() - 1];
+  REQUIRE(run_rubtm({case_file().string(), "-o", tm_reg.string(), "--set", "element.2.radius=0.05",
+                     "--set", "timedomain.duration=1.2"}) == 0);
+  const Table h_reg = read_table(tm_reg / "history.csv");
+  const size_t end = h_reg.rows() - 1;
+  const double r_tm_reg = std::hypot(h_reg["disk.x"][end], h_reg["disk.y"][end]);
+  const double e_hb_reg = std::abs(r_hb_reg - r_ref) / r_ref,
+               e_tm_reg = std::abs(r_tm_reg - r_ref) / r_ref;
+  MESSAGE("jeffcott: regularised friction: rubhb h1 rel err "
+          << e_hb_reg << " (tol 1e-6), rubtm radius rel err " << e_tm_reg << " (tol 1e-3)");
+  CHECK(e_hb_reg < 1e-6);
+  CHECK(e_tm_reg < 1e-3);
 }
 
 TEST_CASE("jeffcott: speed sweep jump-down vs the rubhb fold") {
@@ -177,9 +195,9 @@ TEST_CASE("jeffcott: speed sweep jump-down vs the rubhb fold") {
   const double w_fold = y0 + d01 * (r_fold - x0) + c2 * (r_fold - x0) * (r_fold - x1);
   const double w_fold_cf = closed_form_fold(450.0, 600.0);
   const double fold_err = std::abs(w_fold - w_fold_cf) / w_fold_cf;
-  MESSAGE("jeffcott: rubhb fold of the rub branch " << w_fold << " rad/s (r " << r_fold
-                                                    << ") vs closed form " << w_fold_cf
-                                                    << ", rel err " << fold_err << " (tol 1e-3)");
+  MESSAGE("jeffcott: rubhb fold of the rub branch "
+          << w_fold << " rad/s (r " << r_fold << ") vs closed form " << w_fold_cf << ", rel err "
+          << fold_err << " (tol 1e-3)");
   CHECK(fold_err < 1e-3);
   // Along the branch HB's verdict: stable at the top of the rub branch, unstable just
   // below the fold on the small rub orbit.
@@ -189,11 +207,11 @@ TEST_CASE("jeffcott: speed sweep jump-down vs the rubhb fold") {
   // rubtm: hold 400 rad/s for 0.4 s (settle on the rub orbit), then ramp up at `rate`
   // rad/s^2 until 600 rad/s. Jump-down speed: omega where the radius first falls below
   // the clearance.
-  const std::vector<double> rates =
-      RUB_LONG ? std::vector<double>{200.0, 100.0, 50.0, 25.0, 12.5} : std::vector<double>{200.0, 100.0, 50.0};
+  const std::vector<double> rates = RUB_LONG ? std::vector<double>{200.0, 100.0, 50.0, 25.0, 12.5}
+                                             : std::vector<double>{200.0, 100.0, 50.0};
   const double hold = 0.4, w0 = 400.0, w1 = 600.0;
-  std::vector<std::string> overlay = {"--overlay-frf", hb.string(), "--channel", "disk.x",
-                                      "--column", "h1"};
+  std::vector<std::string> overlay = {"--overlay-frf", hb.string(), "--channel",
+                                      "disk.x",        "--column",  "h1"};
   std::vector<double> distance;
   for (double rate : rates) {
     const std::string name = "sweep_" + std::to_string(static_cast<int>(rate));
@@ -202,9 +220,9 @@ TEST_CASE("jeffcott: speed sweep jump-down vs the rubhb fold") {
     const std::string speed = "speed={ schedule = \"ramp\", from_omega = " + num(w0) +
                               ", to_omega = " + num(w1) + ", duration = " + num(ramp) +
                               ", start = " + num(hold) + " }";
-    REQUIRE(run_rubtm({case_file().string(), "-o", tm.string(), "--set", speed,
-                       "--set", "timedomain.duration=" + num(hold + ramp),
-                       "--set", "output.interval=2e-4"}) == 0);
+    REQUIRE(run_rubtm({case_file().string(), "-o", tm.string(), "--set", speed, "--set",
+                       "timedomain.duration=" + num(hold + ramp), "--set",
+                       "output.interval=2e-4"}) == 0);
     const Table h = read_table(tm / "history.csv");
     double w_jump = 0.0;
     std::vector<std::vector<double>> rows;

@@ -130,16 +130,17 @@ TEST_CASE("multiblade: free response between knocks shows the modal frequencies"
         const Peak p = find_peak(fft, ch, f);
         const double err = std::abs(p.interpolated_hz - f) / f;
         MESSAGE("multiblade: window " << k << " [" << start << ", " << end << "] s, " << ch
-                                      << ": peak " << p.interpolated_hz << " Hz (bin "
-                                      << p.bin_hz << ", df " << df << ") vs modal " << f
-                                      << " Hz, rel err " << err << " (tol 5e-3)");
+                                      << ": peak " << p.interpolated_hz << " Hz (bin " << p.bin_hz
+                                      << ", df " << df << ") vs modal " << f << " Hz, rel err "
+                                      << err << " (tol 5e-3)");
         CHECK(err < 5e-3);
         CHECK(p.amplitude > 10.0 * amplitude_at(fft, ch, 1.5 * f));
       }
     }
     if (k < 2)
-      plot({out.string(), "--channels", "disk.x,disk.y,brg.x,element.1:blade1.force,"
-                                        "element.1:blade12.force",
+      plot({out.string(), "--channels",
+            "disk.x,disk.y,brg.x,element.1:blade1.force,"
+            "element.1:blade12.force",
             "--title", "12 blades, casing high spot: window after knock " + std::to_string(k)});
   }
 }

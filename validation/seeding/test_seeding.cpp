@@ -11,8 +11,9 @@
 // the last period within 1e-4 of HB's h1. Unstable points: the departure grows
 // past 1e-2 (100x the stable tolerance) within P periods and the drift per period
 // grows (its largest value at least 100 times its first).
-// Plot: the HB branch with the first harmonic of each transient's last period on top
-// (seeds_over_hb.png), and each transient's history and orbit (*/plots/).
+// Plot: the HB branch with the seed points and the first harmonic of each
+// transient's last period on top (seeds_over_hb.png), and each transient's history and orbit
+// (*/plots/).
 
 #include <doctest/doctest.h>
 
@@ -97,7 +98,8 @@ TEST_CASE("seeding: HB points seed rubtm; the transient agrees with HB's stabili
                              {nearest(frf, 490.0, false, 1.3 * kClearance, 3e-4), false},
                              {nearest(frf, 515.0, false, 1.3 * kClearance, 3e-4), false}};
   const int periods = RUB_LONG ? 80 : 40;
-  std::vector<std::vector<double>> ends;  // omega, h1 of the last period of each transient
+  std::vector<std::vector<double>> ends;    // omega, h1 of the last period of each transient
+  std::vector<std::vector<double>> starts;  // omega, HB h1 of each seed point
   for (const Pick& p : picks) {
     REQUIRE(p.row < frf.rows());
     const double omega = frf["omega"][p.row], r = frf["disk.x:h1"][p.row];
@@ -108,10 +110,10 @@ TEST_CASE("seeding: HB points seed rubtm; the transient agrees with HB's stabili
     REQUIRE(fs::exists(seed));
     const std::string name = std::string(p.stable ? "stable_" : "unstable_") + file;
     const fs::path tm = out_dir(name.substr(0, name.size() - 5));
-    REQUIRE(run_rubtm({case_file.string(), "-o", tm.string(), "--seed", seed.string(), "--set",
-                       "speed.omega=" + num(omega), "--set",
-                       "timedomain.duration=" + num(periods * T), "--set",
-                       "output.interval=" + num(T / kRowsPerPeriod)}) == 0);
+    REQUIRE(
+        run_rubtm({case_file.string(), "-o", tm.string(), "--seed", seed.string(), "--set",
+                   "speed.omega=" + num(omega), "--set", "timedomain.duration=" + num(periods * T),
+                   "--set", "output.interval=" + num(T / kRowsPerPeriod)}) == 0);
     const Table h = read_table(tm / "history.csv");
     REQUIRE(h.rows() >= static_cast<size_t>(periods * kRowsPerPeriod));
     auto q = [&](int k) {
@@ -133,16 +135,17 @@ TEST_CASE("seeding: HB points seed rubtm; the transient agrees with HB's stabili
     const size_t from = static_cast<size_t>((last - 1) * kRowsPerPeriod);
     const double h1 = first_harmonic(h, "disk.x", from, kRowsPerPeriod);
     ends.push_back({omega, h1});
+    starts.push_back({omega, r});
     MESSAGE("seeding: point " << file << " omega " << omega << " rad/s, r " << r << ", HB "
-                              << std::string(p.stable ? "stable" : "unstable") << ": drift per period "
-                              << first_drift << " (first) .. " << last_drift << " (last), max "
-                              << drift_max << "; departure max " << departure_max << " over "
-                              << periods << " periods; last-period h1 " << h1);
+                              << std::string(p.stable ? "stable" : "unstable")
+                              << ": drift per period " << first_drift << " (first) .. "
+                              << last_drift << " (last), max " << drift_max << "; departure max "
+                              << departure_max << " over " << periods << " periods; last-period h1 "
+                              << h1);
     if (p.stable) {
       const double err = std::abs(h1 - r) / r;
       MESSAGE("seeding: stable point " << file << ": max drift per period " << drift_max
-                                       << " (tol 1e-4), h1 rel err vs HB " << err
-                                       << " (tol 1e-4)");
+                                       << " (tol 1e-4), h1 rel err vs HB " << err << " (tol 1e-4)");
       CHECK(drift_max < 1e-4);
       CHECK(err < 1e-4);
     } else {
@@ -157,7 +160,9 @@ TEST_CASE("seeding: HB points seed rubtm; the transient agrees with HB's stabili
   }
   const fs::path csv = out_dir("seed_ends.csv");
   write_table(csv, {"omega", "disk.x:h1"}, ends);
-  plot({"--overlay-frf", hb.string(), "--points", csv.string(), "--channel", "disk.x",
-        "--column", "h1", "--out", out_dir("seeds_over_hb.png").string(), "--title",
-        "HB branch; first harmonic of the last period of each seeded transient"});
+  const fs::path csv_starts = out_dir("seed_starts.csv");
+  write_table(csv_starts, {"omega", "disk.x:h1"}, starts);
+  plot({"--overlay-frf", hb.string(), "--points", csv_starts.string(), "--points", csv.string(),
+        "--channel", "disk.x", "--column", "h1", "--out", out_dir("seeds_over_hb.png").string(),
+        "--title", "HB branch, seed points, first harmonic of each transient's last period"});
 }
