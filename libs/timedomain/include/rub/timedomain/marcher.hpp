@@ -77,7 +77,9 @@ struct MarcherOptions {
 };
 
 struct MarcherSummary {
-  std::string status = "ok";  // "ok" | "step collapse" | "interrupted" | "diverged" | "element failure"
+  // "ok" | "step collapse" | "interrupted" | "element failure" ("diverged" is reserved:
+  // a Newton failure halves the step, and at dt_min it is a step collapse).
+  std::string status = "ok";
   std::string message;
   long steps = 0;
   long rejected_steps = 0;
@@ -124,7 +126,9 @@ class Marcher {
   // Local displacement error estimate of the last accepted step (zero before
   // the first), e = c h^2 (a_{n+1} - a_n) with the scheme's constant c.
   const Eigen::VectorXd& error_estimate() const;
-  // Committed history of element i (null for a history-free element).
+  // Committed history of element i (index into the constructor's `elements`;
+  // null for a history-free element). The pointer is valid until the next
+  // advance_to(), set_state() or restore(): commits swap trial and committed.
   const History* history(size_t element) const;
 
   // Complete marcher state (time, q, v, a, step size, histories, counters) for
