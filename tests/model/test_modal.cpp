@@ -129,9 +129,12 @@ TEST_CASE("the sparse shift-invert path matches the closed form on a 3000-DOF ch
   CHECK(orthonormality_error(modes, mass) < 1e-10);
 }
 
-TEST_CASE("sparse and dense paths agree on a 3000-DOF grid model") {
+TEST_CASE("sparse and dense paths agree on a 2000-DOF grid model") {
+  // 2000 DOFs = the default dense_limit, where the solver switches paths (the
+  // dense solve costs ~5-15 s here; the 3000-DOF chain above checks the sparse
+  // path against the closed form).
   SparseMatrix mass, stiffness;
-  grid_model(50, 60, &mass, &stiffness);
+  grid_model(40, 50, &mass, &stiffness);
   ModalOptions sparse_options;
   sparse_options.modes = 10;
   sparse_options.dense_limit = 0;
