@@ -17,16 +17,23 @@ namespace rub::test {
 
 inline std::filesystem::path data_dir() { return RUB_MODEL_TEST_DATA; }
 
-// A scratch directory for one test executable, emptied on first use.
+// A scratch directory for one test executable, removed when it exits.
 inline std::filesystem::path scratch_dir() {
-  static const std::filesystem::path dir = [] {
-    auto d =
-        std::filesystem::temp_directory_path() / ("rub_model_tests_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(d);
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
+  struct Scratch {
+    std::filesystem::path dir;
+    Scratch()
+        : dir(std::filesystem::temp_directory_path() /
+              ("rub_model_tests_" + std::to_string(::getpid()))) {
+      std::filesystem::remove_all(dir);
+      std::filesystem::create_directories(dir);
+    }
+    ~Scratch() {
+      std::error_code ignored;
+      std::filesystem::remove_all(dir, ignored);
+    }
+  };
+  static const Scratch scratch;
+  return scratch.dir;
 }
 
 inline std::filesystem::path write_file(const std::string& name, const std::string& text) {
