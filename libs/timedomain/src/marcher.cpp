@@ -137,7 +137,11 @@ struct Marcher::Impl {
       e.active_committed = e.active;
       e.peak_force = e.f.lpNorm<Eigen::Infinity>();
     }
-    peak_q = q.lpNorm<Eigen::Infinity>();
+    // The error weights' floor starts at the displacement the initial
+    // acceleration gives over one longest step, so that a start from rest under
+    // suddenly applied forces is not measured against zero.
+    peak_q = std::max(q.lpNorm<Eigen::Infinity>(),
+                      0.5 * opt.dt_max * opt.dt_max * a.lpNorm<Eigen::Infinity>());
   }
 
   void refresh(double omega) {

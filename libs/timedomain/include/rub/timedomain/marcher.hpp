@@ -62,8 +62,10 @@ struct MarcherOptions {
   double newton_tolerance = 1e-10;  // Newton converged: |residual_i| <= this * (|q_i| + q_ref)
   double displacement_scale = 0.0;  // m: floor of q_ref in the error weights (0: none)
   // The error estimate e is measured as the root mean square of
-  // e_i / (tolerance (|q_i| + q_ref)), q_ref = max(displacement_scale, peak |q|_inf so
-  // far), as SUNDIALS' WRMS norm; true: the largest such ratio instead (stricter).
+  // e_i / (tolerance (|q_i| + q_ref)), as SUNDIALS' WRMS norm, with q_ref the largest
+  // of displacement_scale, the peak |q|_inf so far and dt_max^2 |a(t0)|_inf / 2 (the
+  // motion the initial acceleration gives over one longest step);
+  // max_norm_error = true: the largest such ratio instead (stricter).
   bool max_norm_error = false;
   double dt_event = 0.0;     // s: a step in which a non-smooth element opens or closes must
                              // be <= dt_event (0: dt_max / 8)
