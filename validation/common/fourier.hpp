@@ -3,8 +3,10 @@
 // Fourier coefficients over a whole number of periods, the largest excursion
 // over a window, and interpolated level crossings (free periods).
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -22,7 +24,7 @@ inline std::vector<std::complex<double>> whole_period_harmonics(const std::vecto
                                                                 double w, int periods, int H) {
   if (t.size() != x.size() || t.size() < 3) throw std::runtime_error("fourier: bad rows");
   const double dt = t[1] - t[0];
-  const double T = 2.0 * M_PI / w;
+  const double T = 2.0 * std::numbers::pi / w;
   const double n_real = T / dt;
   const long N = std::lround(n_real);
   if (N < 2 * H + 2 || std::abs(n_real - static_cast<double>(N)) > 1e-6 * n_real)
