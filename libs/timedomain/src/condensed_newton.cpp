@@ -82,9 +82,8 @@ Status StepSolver::evaluate_b(const Step& step, const Eigen::VectorXd& z,
     for (Index i = 0; i < m; ++i) g[s.zmap[static_cast<size_t>(i)]] += s.f[i];
     if (s.kind == SlotKind::speed_linear) {
       // Defect from the reference matrices in S: f + C_ref v + K_ref q.
-      Eigen::VectorXd& gi = g;
       for (Index i = 0; i < m; ++i)
-        gi[s.zmap[static_cast<size_t>(i)]] += s.c_ref.row(i).dot(s.v) + s.k_ref.row(i).dot(s.q);
+        g[s.zmap[static_cast<size_t>(i)]] += s.c_ref.row(i).dot(s.v) + s.k_ref.row(i).dot(s.q);
     }
     if (!jacobians) continue;
     // The combined Jacobian is formed only for elements that are active now.
