@@ -93,10 +93,13 @@ TEST_CASE("--check prints the resolved case, writes nothing, and it loads back")
   CHECK(run(RUB_RUBTM, {kExample, "--check", "--quiet"}).err.empty());
 }
 
-TEST_CASE("rubhb validates with --check; a harmonic-balance run says it is not available") {
+TEST_CASE("rubhb validates with --check and runs the Duffing example") {
   CHECK(run(RUB_RUBHB, {kExample, "--check"}).code == 0);
   CHECK(run(RUB_RUBHB, {kExample, "--check", "--set", "harmonic.harmonics=0"}).code == 2);
-  const Run r = run(RUB_RUBHB, {kExample});
-  CHECK(r.code == 1);
-  CHECK(r.err.find("not available yet") != std::string::npos);
+  const fs::path out = fs::temp_directory_path() / ("rub_test_cli_hb_" + std::to_string(getpid()));
+  const Run r = run(RUB_RUBHB, {std::string(RUB_EXAMPLES_DIR) + "/duffing.toml", "-o", out.string(), "--quiet"});
+  CHECK(r.code == 0);
+  CHECK(slurp(out / "frf.csv").rfind("omega,stable,q1:h0,q1:h1", 0) == 0);
+  CHECK(slurp(out / "case.toml").find("from_omega = 0.8") != std::string::npos);
+  fs::remove_all(out);
 }
