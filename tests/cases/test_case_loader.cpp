@@ -204,6 +204,8 @@ TEST_CASE("wrong types and out-of-range values name the key and the constraint")
         std::string::npos);
   CHECK(error_of(kBase + "[harmonic]\nfrom_hz = 10.0\n").find("from_hz = 10.0: needs to_hz") !=
         std::string::npos);
+  CHECK(error_of(kBase + "[output]\nfft_channels = [\"disk.x\"]\nfft_start = 1.0\n")
+            .find("[output] fft_start = 1.0: must be < the duration (0.1 s)") != std::string::npos);
   CHECK(error_of(kBase + "[output]\nchannels = [\"disk.z\"]\n").find("no DOF 'disk.z'") !=
         std::string::npos);
   CHECK(error_of(kBase + "[initial]\ndisplacement = { \"hub.x\" = 1.0 }\n")

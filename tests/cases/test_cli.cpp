@@ -103,3 +103,50 @@ TEST_CASE("rubhb validates with --check and runs the Duffing example") {
   CHECK(slurp(out / "case.toml").find("from_omega = 0.8") != std::string::npos);
   fs::remove_all(out);
 }
+
+TEST_CASE("a rubhb point seeds rubtm, which stays on the periodic orbit (Duffing)") {
+  const fs::path out = fs::temp_directory_path() / ("rub_test_cli_seed_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  const std::string duffing = std::string(RUB_EXAMPLES_DIR) + "/duffing.toml";
+  REQUIRE(run(RUB_RUBHB, {duffing, "-o", (out / "hb").string(), "--set", "output.points=true", "--quiet"}).code == 0);
+  // The stable point nearest omega = 1.3 rad/s (on the upper branch of the Duffing curve).
+  std::istringstream frf(slurp(out / "hb/frf.csv"));
+  std::string line;
+  std::getline(frf, line);
+  int row = 0, best = 0;
+  double best_omega = 0.0, best_max = 0.0;
+  while (std::getline(frf, line)) {
+    ++row;
+    std::vector<double> x;
+    std::istringstream s(line);
+    std::string f;
+    while (std::getline(s, f, ',')) x.push_back(std::stod(f));
+    if (x[1] == 1.0 && (best == 0 || std::abs(x[0] - 1.3) < std::abs(best_omega - 1.3))) {
+      best = row;
+      best_omega = x[0];
+      best_max = x.back();  // q1:max
+    }
+  }
+  REQUIRE(best > 0);
+  char name[32];
+  std::snprintf(name, sizeof(name), "points/%04d.toml", best);
+  std::ostringstream omega;
+  omega.precision(17);
+  omega << best_omega;
+  const Run r = run(RUB_RUBTM, {duffing, "-o", (out / "tm").string(), "--seed", (out / "hb" / name).string(),
+                                "--set", "speed.omega=" + omega.str(), "--set", "timedomain.duration=100",
+                                "--set", "timedomain.tolerance=1e-9", "--set", "output.fft_start=50", "--quiet"});
+  REQUIRE(r.code == 0);
+  std::istringstream h(slurp(out / "tm/history.csv"));
+  std::getline(h, line);
+  double peak = 0.0;
+  while (std::getline(h, line)) {  // t, theta, omega, q1, q1:v
+    std::istringstream s(line);
+    std::string f;
+    for (int k = 0; k < 4; ++k) std::getline(s, f, ',');
+    peak = std::max(peak, std::abs(std::stod(f)));
+  }
+  // Over 100 s (about 20 periods) the seeded transient keeps the HB amplitude.
+  CHECK(peak == doctest::Approx(best_max).epsilon(1e-4));
+  fs::remove_all(out);
+}

@@ -112,6 +112,8 @@ void bind_output(const TomlParams& out, const std::string& stem, Case* c) {
       throw out.error("fft_channels", "'" + f + "' is not one of the history channels");
   c->output.fft_start = out.number_or("fft_start", 0.0);
   if (!(c->output.fft_start >= 0.0)) throw out.error("fft_start", "must be >= 0");
+  if (c->duration > 0.0 && !c->output.fft_channels.empty() && !(c->output.fft_start < c->duration))
+    throw out.error("fft_start", "must be < the duration (" + format_value(toml::value<double>(c->duration)) + " s)");
   c->output.fft_end = out.number_or("fft_end", c->duration);
   if (c->duration > 0.0 && !c->output.fft_channels.empty() &&
       !(c->output.fft_end > c->output.fft_start && c->output.fft_end <= c->duration * (1 + 1e-12)))
