@@ -8,7 +8,8 @@ Usage:
 It reads what it finds in OUTDIR (results contract v1, see ../shared/DESIGN.md):
   history.csv   -> history.png  (time histories of every channel, one panel each)
                    orbit_<node>.png for every node with both .x and .y channels
-  fft.csv       -> fft.png      (amplitude spectra, log scale)
+  fft.csv       -> fft.png      (amplitude spectra, log scale; --mark-hz F1,F2 draws
+                                 reference frequencies, e.g. from a modal analysis)
   frf.csv       -> frf.png      (h1 and max amplitude against speed; stable points
                                  solid, unstable dashed; turning points marked
                                  from summary.json when present)
@@ -104,7 +105,7 @@ def plot_history(outdir, plotdir, channels, title):
     return made
 
 
-def plot_fft(outdir, plotdir, channels, title):
+def plot_fft(outdir, plotdir, channels, title, marks=()):
     header, cols = read_csv(os.path.join(outdir, "fft.csv"))
     fkey = "frequency_hz" if "frequency_hz" in cols else (header[0] if header else None)
     if not fkey:
@@ -116,6 +117,10 @@ def plot_fft(outdir, plotdir, channels, title):
     for name in names:
         amp = [max(a, 1e-300) for a in cols[name]]
         ax.semilogy(cols[fkey], amp, lw=0.8, label=name)
+    for i, f in enumerate(marks):
+        ax.axvline(f, color="k", lw=0.7, ls=":", label="reference frequencies" if i == 0 else None)
+        ax.annotate(f"{f:.5g} Hz", (f, 1.0), xycoords=("data", "axes fraction"),
+                    xytext=(2, -10), textcoords="offset points", fontsize=7, rotation=90, va="top")
     ax.set_xlabel("frequency [Hz]")
     ax.set_ylabel("amplitude")
     ax.set_title(title or "FFT")
@@ -246,6 +251,7 @@ def main(argv):
     p.add_argument("--out", help="folder for the PNGs (overlay: the PNG file)")
     p.add_argument("--channels", help="comma-separated channel labels to plot")
     p.add_argument("--title")
+    p.add_argument("--mark-hz", help="comma-separated frequencies (Hz) marked on fft.png")
     p.add_argument("--overlay-frf", help="rubhb output folder to draw under transient points")
     p.add_argument("--points", action="append", help="CSV of transient points (omega, label:h1)")
     p.add_argument("--channel", help="channel label for the overlay")
@@ -262,7 +268,8 @@ def main(argv):
     channels = set(args.channels.split(",")) if args.channels else None
     made = []
     made += plot_history(args.outdir, plotdir, channels, args.title)
-    made += plot_fft(args.outdir, plotdir, channels, args.title)
+    marks = [float(f) for f in args.mark_hz.split(",")] if args.mark_hz else []
+    made += plot_fft(args.outdir, plotdir, channels, args.title, marks)
     made += plot_frf(args.outdir, plotdir, channels, args.title)
     made += plot_wear(args.outdir, plotdir, args.title)
     if not made:

@@ -141,6 +141,7 @@ TEST_CASE("multiblade: free response between knocks shows the modal frequencies"
       plot({out.string(), "--channels",
             "disk.x,disk.y,brg.x,element.1:blade1.force,"
             "element.1:blade12.force",
-            "--title", "12 blades, casing high spot: window after knock " + std::to_string(k)});
+            "--title", "12 blades, casing high spot: window after knock " + std::to_string(k),
+            "--mark-hz", num(f_modal[0]) + "," + num(f_modal[1])});
   }
 }

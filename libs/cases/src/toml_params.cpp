@@ -174,8 +174,12 @@ TomlParams TomlParams::child(std::string_view key) const {
   if (!n) throw error(key, "missing (required here)");
   toml::table* t = n->as_table();
   if (!t) throw error(key, "expected a table, got " + type_name(*n));
-  const std::string where =
-      where_.empty() ? "[" + std::string(key) + "]" : where_ + "." + std::string(key);
+  std::string where = where_;
+  if (where.empty()) {
+    where.append("[").append(key).append("]");
+  } else {
+    where.append(".").append(key);
+  }
   TomlParams c(t, where, key_path(key), ctx_);
   state_->children.push_back(c);
   return c;
@@ -197,10 +201,13 @@ std::vector<TomlParams> TomlParams::children(std::string_view key) const {
       throw error(key, "entry " + std::to_string(i + 1) + " is " + type_name(*a->get(i)) +
                            ": expected a table");
     const std::string n1 = std::to_string(i + 1);
-    TomlParams c(t,
-                 where_.empty() ? "[" + std::string(key) + " " + n1 + "]"
-                                : where_ + "." + std::string(key) + "[" + n1 + "]",
-                 key_path(key) + "." + n1, ctx_);
+    std::string where = where_;
+    if (where.empty()) {
+      where.append("[").append(key).append(" ").append(n1).append("]");
+    } else {
+      where.append(".").append(key).append("[").append(n1).append("]");
+    }
+    TomlParams c(t, where, key_path(key) + "." + n1, ctx_);
     state_->children.push_back(c);
     out.push_back(c);
   }
