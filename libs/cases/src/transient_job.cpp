@@ -1,6 +1,5 @@
 #include "rub/cases/transient_job.hpp"
 
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +8,7 @@
 #include <iostream>
 
 #include "history_writer.hpp"
+#include "json.hpp"
 #include "rub/cases/fft.hpp"
 #include "rub/cases/point_file.hpp"
 #include "rub/cases/version.hpp"
@@ -23,29 +23,8 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (unsigned char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += static_cast<char>(c);
-    } else if (c < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof(buf), "\\u%04x", c);
-      out += buf;
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  return out + "\"";
-}
-
-std::string json_number(double x) {
-  if (!std::isfinite(x)) return "null";
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof(buf), x);
-  return std::string(buf, r.ptr);
-}
+using detail::json_number;
+using detail::json_string;
 
 void write_summary(const Case& c, const MarcherSummary& s, double wall, long rows,
                    const std::filesystem::path& dir) {
