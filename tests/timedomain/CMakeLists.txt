@@ -1,2 +1,3 @@
 rub_add_test(test_marcher_linear SOURCES test_marcher_linear.cpp LIBS rub::timedomain)
 rub_add_test(test_marcher_nonlinear SOURCES test_marcher_nonlinear.cpp LIBS rub::timedomain)
+rub_add_test(test_marcher_sparse SOURCES test_marcher_sparse.cpp LIBS rub::timedomain)

@@ -3,7 +3,9 @@
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
+#include <cmath>
 #include <memory>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -51,6 +53,50 @@ inline MarcherOptions fixed(Scheme scheme, double h, double rho = 0.9) {
 }
 
 inline const Scheme kSchemes[] = {Scheme::generalized_alpha, Scheme::hht, Scheme::newmark};
+
+// A rotor node (x, y: DOFs 0, 1) on a spring to ground inside a flexible casing
+// ring of `nodes` nodes (x, y: DOFs 2 + 2i, 3 + 2i) evenly spaced from angle
+// `start`, each on radial and tangential springs to ground and chord springs to
+// its neighbours (as tests/elements/ring_model.hpp, with masses).
+struct RingFixture {
+  int nodes = 16;
+  double start = 0.1;          // rad, angle of node 1
+  double radius = 0.3;         // m
+  double rotor_mass = 10.0;    // kg
+  double k_rotor = 4e6;        // N/m
+  double node_mass = 0.5;      // kg
+  double k_radial = 2e7, k_tangential = 5e6, k_chord = 1e7;  // N/m
+
+  std::vector<double> angles() const {
+    std::vector<double> a;
+    for (int i = 0; i < nodes; ++i) a.push_back(start + 2.0 * std::numbers::pi * i / nodes);
+    return a;
+  }
+  LinearModel model() const {
+    const Index n = 2 + 2 * nodes;
+    Eigen::MatrixXd k = Eigen::MatrixXd::Zero(n, n), m = Eigen::MatrixXd::Zero(n, n);
+    m(0, 0) = m(1, 1) = rotor_mass;
+    k(0, 0) = k(1, 1) = k_rotor;
+    const std::vector<double> a = angles();
+    auto pos = [&](int i) {
+      return Eigen::Vector2d(radius * std::cos(a[size_t(i)]), radius * std::sin(a[size_t(i)]));
+    };
+    for (int i = 0; i < nodes; ++i) {
+      m(2 + 2 * i, 2 + 2 * i) = m(3 + 2 * i, 3 + 2 * i) = node_mass;
+      const Eigen::Vector2d er = pos(i).normalized(), et(-er.y(), er.x());
+      k.block<2, 2>(2 + 2 * i, 2 + 2 * i) +=
+          k_radial * er * er.transpose() + k_tangential * et * et.transpose();
+      const int j = (i + 1) % nodes;
+      const Eigen::Vector2d e = (pos(j) - pos(i)).normalized();
+      const Eigen::Matrix2d kc = k_chord * e * e.transpose();
+      k.block<2, 2>(2 + 2 * i, 2 + 2 * i) += kc;
+      k.block<2, 2>(2 + 2 * j, 2 + 2 * j) += kc;
+      k.block<2, 2>(2 + 2 * i, 2 + 2 * j) -= kc;
+      k.block<2, 2>(2 + 2 * j, 2 + 2 * i) -= kc;
+    }
+    return make_model(m, k);
+  }
+};
 
 // A force-free element that asks for a shorter step whenever the step is longer
 // than `limit` (as an element does when a table or a cell would be skipped).

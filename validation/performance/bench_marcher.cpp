@@ -12,8 +12,15 @@
 // condensed Newton and again with the full Newton (complete tangent factorised
 // every iteration); prints wall and processor time, steps, rejections, Newton
 // iterations per step, factorisations, the ratios, and the responses' deviation
-// from the reference. Never asserts timings; exits non-zero only when a run
-// fails or the benchmark run's peak response is more than 5 % off the reference.
+// from the reference.
+// Then the annular snub's Jacobians: the condensed Newton with the element's
+// sparse triplets (the default) against its dense evaluate()
+// (MarcherOptions::sparse_jacobians = false), per-step cost and ratio, on the
+// paper case and on a variant with a finer casing ring (the same rotor, a
+// ring of kFineRingNodes nodes on springs built here, over a shorter stretch).
+// Never asserts timings; exits non-zero only when a run fails, the benchmark
+// run's peak response is more than 5 % off the reference, or sparse and dense
+// Jacobians take different numbers of steps.
 // Usage: bench_marcher [duration_s]   (default 5; BENCH_SKIP_FULL=1 skips the full Newton run)
 
 #include <chrono>
@@ -31,6 +38,7 @@
 #include "rub/elements/gyroscopic.hpp"
 #include "rub/elements/loads.hpp"
 #include "rub/elements/schedule.hpp"
+#include "rub/model/dof_map.hpp"
 #include "rub/model/modal.hpp"
 #include "rub/model/model_files.hpp"
 #include "rub/timedomain/marcher.hpp"
@@ -39,6 +47,9 @@ using namespace rub;
 using std::numbers::pi;
 
 namespace {
+
+constexpr int kFineRingNodes = 240;  // casing ring nodes of the fine-ring variant
+constexpr double kFineDuration = 0.5;  // s simulated at most in the fine-ring variant
 
 Index dof(const LinearModel& m, const std::string& label) {
   const auto i = m.dofs().find(label);
@@ -57,12 +68,76 @@ struct Run {
   double cpu_s = 0.0;          // processor time of the run (the machine may be shared)
 };
 
+// Casing ring node i (1-based): "c01" .. "c24" on the paper model, "c001" .. on the fine ring.
+std::string ring_node(int i, int nodes) {
+  char name[16];
+  std::snprintf(name, sizeof name, nodes < 100 ? "c%02d" : "c%03d", i);
+  return name;
+}
+
+// The fine-ring variant: the paper model's rotor (its leading DOFs, which M and
+// K do not couple to the casing) and a ring of `nodes` nodes (x, y) of the paper
+// ring's radius and total mass, evenly spaced, each on radial and tangential
+// springs to ground with chord springs (the ring's EA / chord) to its neighbours.
+LinearModel fine_ring_model(const LinearModel& paper, int nodes) {
+  Index n_rotor = 0;
+  while (n_rotor < paper.size() && paper.dofs()[n_rotor].partition == Partition::rotor) ++n_rotor;
+  double ring_mass = 0.0;
+  for (Index i = n_rotor; i < paper.size(); ++i) {
+    if (paper.dofs()[i].partition != Partition::casing) {
+      std::fprintf(stderr, "bench_marcher: the paper model's rotor DOFs do not come first\n");
+      std::exit(2);
+    }
+    if (paper.dofs()[i].component == "x") ring_mass += paper.mass().coeff(i, i);
+  }
+  constexpr double kRadius = 0.35, kEA = 2.1e11 * 0.012 * 0.05;  // m, N (the paper ring's)
+  constexpr double kRadialTotal = 4.8e8, kTangentialTotal = 1.2e8;  // N/m, summed over the nodes
+  const Index n = n_rotor + 2 * nodes;
+  std::vector<Triplet> m, k;
+  for (const SparseMatrix* a : {&paper.mass(), &paper.stiffness()})
+    for (Index c = 0; c < a->outerSize(); ++c)
+      for (SparseMatrix::InnerIterator it(*a, c); it; ++it)
+        if (it.row() < n_rotor && it.col() < n_rotor)
+          (a == &paper.mass() ? m : k).emplace_back(it.row(), it.col(), it.value());
+  std::vector<DofInfo> dofs(paper.dofs().all().begin(), paper.dofs().all().begin() + n_rotor);
+  const double chord = 2.0 * kRadius * std::sin(pi / nodes);
+  auto add2 = [&k](Index a, Index b, const Eigen::Matrix2d& x) {
+    for (int r = 0; r < 2; ++r)
+      for (int c = 0; c < 2; ++c) k.emplace_back(a + r, b + c, x(r, c));
+  };
+  for (int i = 0; i < nodes; ++i) {
+    const std::string node = ring_node(i + 1, nodes);
+    dofs.push_back({node, "x", Partition::casing, -1});
+    dofs.push_back({node, "y", Partition::casing, -1});
+    const Index r = n_rotor + 2 * i;
+    m.emplace_back(r, r, ring_mass / nodes);
+    m.emplace_back(r + 1, r + 1, ring_mass / nodes);
+    const double a = 2.0 * pi * i / nodes, a1 = 2.0 * pi * (i + 1) / nodes;
+    const Eigen::Vector2d er(std::cos(a), std::sin(a)), et(-er.y(), er.x());
+    add2(r, r, (kRadialTotal / nodes) * er * er.transpose() +
+                   (kTangentialTotal / nodes) * et * et.transpose());
+    const Eigen::Vector2d e =
+        Eigen::Vector2d(std::cos(a1) - er.x(), std::sin(a1) - er.y()).normalized();
+    const Eigen::Matrix2d kc = (kEA / chord) * e * e.transpose();
+    const Index s = n_rotor + 2 * ((i + 1) % nodes);
+    add2(r, r, kc);
+    add2(s, s, kc);
+    add2(r, s, -kc);
+    add2(s, r, -kc);
+  }
+  SparseMatrix mm(n, n), kk(n, n);
+  mm.setFromTriplets(m.begin(), m.end());
+  kk.setFromTriplets(k.begin(), k.end());
+  return LinearModel(mm, kk, DofMap(dofs), std::nullopt, "paper rotor with a fine casing ring");
+}
+
 Run run(const LinearModel& model, const std::vector<const Element*>& elements,
-        const SpeedSchedule& schedule, const MarcherOptions& options, double duration) {
+        const SpeedSchedule& schedule, const MarcherOptions& options, double duration,
+        int ring_nodes = 24) {
   Marcher marcher(model, elements, schedule, options);
   marcher.set_state(0.0, Eigen::VectorXd::Zero(model.size()), Eigen::VectorXd::Zero(model.size()));
   const Index dx = dof(model, "disk.x"), dy = dof(model, "disk.y");
-  const Index c0 = dof(model, "c01.x");
+  const Index c0 = dof(model, ring_node(1, ring_nodes) + ".x");
   Run r;
   double next_sample = 0.0;
   const auto t0 = std::chrono::steady_clock::now();
@@ -70,7 +145,7 @@ Run run(const LinearModel& model, const std::vector<const Element*>& elements,
   r.summary = marcher.advance_to(duration, [&](const MarchPoint& from, const MarchPoint& to) {
     const Eigen::VectorXd& q = *to.q;
     r.peak_disk = std::max(r.peak_disk, std::hypot(q[dx], q[dy]));
-    for (Index i = 0; i < 24; ++i)
+    for (Index i = 0; i < ring_nodes; ++i)
       r.peak_casing = std::max(r.peak_casing, std::hypot(q[c0 + 2 * i], q[c0 + 2 * i + 1]));
     // Linear interpolation within the step at the sampling instants.
     while (next_sample <= to.instant.t) {
@@ -83,6 +158,65 @@ Run run(const LinearModel& model, const std::vector<const Element*>& elements,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.cpu_s = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
   return r;
+}
+
+// The case's elements on a model with the paper's rotor labels and a casing
+// ring of `ring_nodes` evenly spaced nodes.
+struct Elements {
+  std::vector<std::unique_ptr<Element>> owned;
+  std::vector<const Element*> all;
+};
+
+Elements make_elements(const LinearModel& model, int ring_nodes) {
+  Elements out;
+  out.owned.push_back(make_rayleigh_damping({.alpha = 2.0, .beta = 2.0e-5}, model));
+  out.owned.push_back(make_gyroscopic(
+      {.dof_rx = dof(model, "disk.rx"), .dof_ry = dof(model, "disk.ry"), .polar_inertia = 0.6}));
+  out.owned.push_back(make_unbalance(
+      {.dof_x = dof(model, "disk.x"), .dof_y = dof(model, "disk.y"), .me = 2.0e-4}));
+  AnnularSnubParams snub;
+  snub.rotor_x = dof(model, "disk.x");
+  snub.rotor_y = dof(model, "disk.y");
+  snub.blades = 12;
+  snub.stiffness = 2.0e6;
+  snub.clearance = 5.0e-4;
+  snub.friction = 0.15;
+  CasingProfileParams ramp;
+  ramp.kind = ProfileKind::ramp;
+  ramp.angle = 0.0;
+  ramp.width = 0.35;   // rad: rises over 20 degrees
+  ramp.height = 6.0e-4;  // m: 0.1 mm past the clearance at its top
+  ramp.fall = 0.05;
+  snub.profiles.push_back(ramp);
+  for (int i = 0; i < ring_nodes; ++i) {
+    const std::string name = ring_node(i + 1, ring_nodes);
+    snub.ring_x.push_back(dof(model, name + ".x"));
+    snub.ring_y.push_back(dof(model, name + ".y"));
+    snub.ring_angles.push_back(2.0 * pi * i / ring_nodes);
+  }
+  out.owned.push_back(make_annular_snub(snub));
+  for (const auto& e : out.owned) out.all.push_back(e.get());
+  return out;
+}
+
+// Sparse against dense Jacobians of the annular snub: per-step cost and ratio.
+// False when the two runs did not take the same steps.
+bool compare_jacobians(const char* name, const Run& sparse, const Run& dense) {
+  const MarcherSummary &s = sparse.summary, &d = dense.summary;
+  const double steps = double(std::max(s.steps, 1L));
+  double diff = 0.0, scale = 0.0;
+  for (size_t i = 0; i < std::min(sparse.disk_x.size(), dense.disk_x.size()); ++i) {
+    diff = std::max(diff, std::abs(sparse.disk_x[i] - dense.disk_x[i]));
+    scale = std::max(scale, std::abs(dense.disk_x[i]));
+  }
+  std::printf("%s: per step sparse %.1f us (cpu %.1f us), dense %.1f us (cpu %.1f us); ratio "
+              "dense / sparse: wall %.2f, cpu %.2f; steps %ld / %ld, Newton iterations %ld / "
+              "%ld; disk.x differs by %.1e of its peak\n",
+              name, 1e6 * s.wall_time_s / steps, 1e6 * sparse.cpu_s / steps,
+              1e6 * d.wall_time_s / steps, 1e6 * dense.cpu_s / steps,
+              d.wall_time_s / s.wall_time_s, dense.cpu_s / sparse.cpu_s, s.steps, d.steps,
+              s.newton_iterations, d.newton_iterations, scale > 0.0 ? diff / scale : 0.0);
+  return s.steps == d.steps && s.rejected_steps == d.rejected_steps;
 }
 
 void report(const char* name, const Run& r) {
@@ -110,36 +244,8 @@ int main(int argc, char** argv) {
   for (int i = 0; i < 8; ++i) std::printf(" %.1f", modes.frequency_hz[i]);
   std::printf(" ... %.0f\n", modes.frequency_hz[model.size() - 1]);
 
-  // Elements.
-  auto damping = make_rayleigh_damping({.alpha = 2.0, .beta = 2.0e-5}, model);
-  auto gyro = make_gyroscopic(
-      {.dof_rx = dof(model, "disk.rx"), .dof_ry = dof(model, "disk.ry"), .polar_inertia = 0.6});
-  auto unbalance = make_unbalance(
-      {.dof_x = dof(model, "disk.x"), .dof_y = dof(model, "disk.y"), .me = 2.0e-4});
-  AnnularSnubParams snub;
-  snub.rotor_x = dof(model, "disk.x");
-  snub.rotor_y = dof(model, "disk.y");
-  snub.blades = 12;
-  snub.stiffness = 2.0e6;
-  snub.clearance = 5.0e-4;
-  snub.friction = 0.15;
-  CasingProfileParams ramp;
-  ramp.kind = ProfileKind::ramp;
-  ramp.angle = 0.0;
-  ramp.width = 0.35;   // rad: rises over 20 degrees
-  ramp.height = 6.0e-4;  // m: 0.1 mm past the clearance at its top
-  ramp.fall = 0.05;
-  snub.profiles.push_back(ramp);
-  for (int i = 0; i < 24; ++i) {
-    char name[16];
-    std::snprintf(name, sizeof name, "c%02d", i + 1);
-    snub.ring_x.push_back(dof(model, std::string(name) + ".x"));
-    snub.ring_y.push_back(dof(model, std::string(name) + ".y"));
-    snub.ring_angles.push_back(2.0 * pi * i / 24.0);
-  }
-  auto annular = make_annular_snub(snub);
-  const std::vector<const Element*> elements{damping.get(), gyro.get(), unbalance.get(),
-                                             annular.get()};
+  const Elements paper = make_elements(model, 24);
+  const std::vector<const Element*>& elements = paper.all;
   const auto schedule = ramp_speed(2.0 * pi * 40.0, 2.0 * pi * 68.0, 5.0);
   const double revolutions = schedule->at(duration).theta / (2.0 * pi);
   std::printf("case: 12 blades, casing ramp, friction 0.15, speed ramp 40 -> 68 Hz, %.2f s "
@@ -212,7 +318,32 @@ int main(int argc, char** argv) {
                 "peak)\n",
                 diff, scale > 0 ? diff / scale : 0.0);
   std::printf("paper: ~6 minutes for a 102-DOF 5 s run; target here < 1 s on one core\n");
+
+  // The annular snub's Jacobians: triplets (the default, above) against dense.
+  MarcherOptions dense_options = options;
+  dense_options.sparse_jacobians = false;
+  const Run dense = run(model, elements, *schedule, dense_options, duration);
+  report("dense Jacobians", dense);
+  bool same_steps = compare_jacobians("paper case, 24-node ring (50 snub DOFs)", condensed, dense);
+  // A finer casing ring, over the first part of the ramp.
+  const LinearModel fine = fine_ring_model(model, kFineRingNodes);
+  const Elements fine_elements = make_elements(fine, kFineRingNodes);
+  const double fine_duration = std::min(duration, kFineDuration);
+  std::printf("fine ring: %ld DOFs, %d ring nodes (%d snub DOFs), %.2f s simulated\n",
+              long(fine.size()), kFineRingNodes, 2 + 2 * kFineRingNodes, fine_duration);
+  const Run fine_sparse =
+      run(fine, fine_elements.all, *schedule, options, fine_duration, kFineRingNodes);
+  report("fine, sparse", fine_sparse);
+  const Run fine_dense =
+      run(fine, fine_elements.all, *schedule, dense_options, fine_duration, kFineRingNodes);
+  report("fine, dense", fine_dense);
+  char name[64];
+  std::snprintf(name, sizeof name, "fine ring, %d nodes", kFineRingNodes);
+  same_steps = compare_jacobians(name, fine_sparse, fine_dense) && same_steps;
+
   const bool ok = reference.summary.ok() && condensed.summary.ok() && full.summary.ok() &&
+                  dense.summary.ok() && fine_sparse.summary.ok() && fine_dense.summary.ok() &&
+                  same_steps &&
                   std::abs(condensed.peak_disk - reference.peak_disk) <= 0.05 * reference.peak_disk;
   return ok ? 0 : 1;
 }

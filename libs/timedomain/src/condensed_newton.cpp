@@ -8,6 +8,21 @@
 #include <cmath>
 
 namespace rub::detail {
+namespace {
+
+bool any_nonzero(const std::vector<Triplet>& t) {
+  for (const Triplet& x : t)
+    if (x.value() != 0.0) return true;
+  return false;
+}
+
+bool all_finite(const std::vector<Triplet>& t) {
+  for (const Triplet& x : t)
+    if (!std::isfinite(x.value())) return false;
+  return true;
+}
+
+}  // namespace
 
 StepSolver::StepSolver(const LinearPart& linear, std::vector<ElementSlot>& slots)
     : linear_(linear), slots_(slots), n_(linear.size()), nb_(linear.nb()) {
@@ -70,11 +85,17 @@ Status StepSolver::evaluate_b(const Step& step, const Eigen::VectorXd& z,
       s.q[i] = z[s.zmap[static_cast<size_t>(i)]];
       s.v[i] = vb[s.zmap[static_cast<size_t>(i)]];
     }
-    Mat dq(s.dfdq), dv(s.dfdv);
     const bool want_v = jacobians && s.traits.uses_velocity;
-    const Status st = s.element->evaluate(step, s.q, s.v, s.committed.get(), s.f,
-                                          jacobians ? &dq : nullptr, want_v ? &dv : nullptr,
-                                          s.trial.get());
+    Status st;
+    if (s.sparse) {
+      st = s.sparse->evaluate_sparse(step, s.q, s.v, s.committed.get(), s.f,
+                                     jacobians ? &s.dfdq_t : nullptr,
+                                     want_v ? &s.dfdv_t : nullptr, s.trial.get());
+    } else {
+      Mat dq(s.dfdq), dv(s.dfdv);
+      st = s.element->evaluate(step, s.q, s.v, s.committed.get(), s.f, jacobians ? &dq : nullptr,
+                               want_v ? &dv : nullptr, s.trial.get());
+    }
     if (st != Status::ok || !s.f.allFinite()) {
       if (message) *message = s.element->describe() + (st == Status::fatal ? ": fatal" : ": retry");
       return st == Status::fatal ? Status::fatal : Status::retry;
@@ -87,14 +108,20 @@ Status StepSolver::evaluate_b(const Step& step, const Eigen::VectorXd& z,
     }
     if (!jacobians) continue;
     // The combined Jacobian is formed only for elements that are active now.
+    s.jac_cv = want_v ? cv : 0.0;
+    if (s.sparse) {
+      s.active = any_nonzero(s.dfdq_t) || (want_v && any_nonzero(s.dfdv_t));
+      continue;
+    }
     s.active = s.kind == SlotKind::speed_linear || (m > 0 && s.dfdq.array().abs().maxCoeff() != 0.0) ||
                (want_v && s.dfdv.array().abs().maxCoeff() != 0.0);
-    s.jac_cv = want_v ? cv : 0.0;
   }
   return Status::ok;
 }
 
 bool StepSolver::form_jacobian(ElementSlot& s) const {
+  // Sparse: jac stays the triplet lists, used where they are read.
+  if (s.sparse) return all_finite(s.dfdq_t) && (s.jac_cv == 0.0 || all_finite(s.dfdv_t));
   s.jac = s.dfdq;
   if (s.jac_cv != 0.0) s.jac += s.jac_cv * s.dfdv;
   if (s.kind == SlotKind::speed_linear) s.jac += s.k_ref + s.jac_cv * s.c_ref;
@@ -109,6 +136,30 @@ bool StepSolver::condensed_correction(const StepInput& in, const Factorization& 
   for (ElementSlot& e : slots_) {
     if ((e.kind != SlotKind::nonlinear && e.kind != SlotKind::speed_linear) || !e.active) continue;
     if (!form_jacobian(e)) return false;
+    if (e.sparse) {
+      // The local indices of the non-zero entries, in increasing order (as the
+      // dense scan below visits them).
+      e.touched.clear();
+      auto touch = [&e](const std::vector<Triplet>& t, double f) {
+        for (const Triplet& x : t)
+          if (f * x.value() != 0.0) {
+            e.touched.push_back(x.row());
+            e.touched.push_back(x.col());
+          }
+      };
+      touch(e.dfdq_t, 1.0);
+      if (e.jac_cv != 0.0) touch(e.dfdv_t, e.jac_cv);
+      std::sort(e.touched.begin(), e.touched.end());
+      e.touched.erase(std::unique(e.touched.begin(), e.touched.end()), e.touched.end());
+      for (Index i : e.touched) {
+        const Index zi = e.zmap[static_cast<size_t>(i)];
+        if (apos_[static_cast<size_t>(zi)] < 0) {
+          apos_[static_cast<size_t>(zi)] = static_cast<Index>(active_.size());
+          active_.push_back(zi);
+        }
+      }
+      continue;
+    }
     const Index m = e.size();
     for (Index i = 0; i < m; ++i) {
       if (!e.jac.row(i).any() && !e.jac.col(i).any()) continue;
@@ -128,6 +179,18 @@ bool StepSolver::condensed_correction(const StepInput& in, const Factorization& 
   gaa.setZero();
   for (ElementSlot& e : slots_) {
     if ((e.kind != SlotKind::nonlinear && e.kind != SlotKind::speed_linear) || !e.active) continue;
+    if (e.sparse) {
+      auto add = [&](const std::vector<Triplet>& t, double f) {
+        for (const Triplet& x : t) {
+          const Index ai = apos_[static_cast<size_t>(e.zmap[static_cast<size_t>(x.row())])];
+          const Index aj = apos_[static_cast<size_t>(e.zmap[static_cast<size_t>(x.col())])];
+          if (ai >= 0 && aj >= 0) gaa(ai, aj) += f * x.value();
+        }
+      };
+      add(e.dfdq_t, 1.0);
+      if (e.jac_cv != 0.0) add(e.dfdv_t, e.jac_cv);
+      continue;
+    }
     const Index m = e.size();
     for (Index i = 0; i < m; ++i) {
       const Index ai = apos_[static_cast<size_t>(e.zmap[static_cast<size_t>(i)])];
@@ -266,6 +329,17 @@ StepResult StepSolver::solve_full(const StepInput& in, Index dense_limit) {
         res.outcome = StepOutcome::retry;
         res.message = e.element->describe() + ": non-finite Jacobian";
         return res;
+      }
+      if (e.sparse) {
+        auto add = [&](const std::vector<Triplet>& local, double f) {
+          for (const Triplet& x : local)
+            if (x.value() != 0.0)
+              t.emplace_back(e.dofs[static_cast<size_t>(x.row())],
+                             e.dofs[static_cast<size_t>(x.col())], -w * f * x.value());
+        };
+        add(e.dfdq_t, 1.0);
+        if (e.jac_cv != 0.0) add(e.dfdv_t, e.jac_cv);
+        continue;
       }
       for (Index i = 0; i < e.size(); ++i)
         for (Index j = 0; j < e.size(); ++j)

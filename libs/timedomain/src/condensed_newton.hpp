@@ -24,6 +24,9 @@
 // never accuracy).
 // Full Newton (the reference): the complete tangent assembled and factorised at
 // every iteration.
+// Elements with the SparseJacobian capability (ElementSlot::sparse) give G as
+// local triplets: the active DOFs, G_AA and the full tangent are built from
+// them, so their cost follows the entries in contact, not the element's size.
 
 #include <Eigen/Dense>
 #include <string>

@@ -11,7 +11,10 @@
 //    like a non-linear force on their DOFs, so the residual stays exact;
 //  - load: state-independent forces p(t), evaluated once per step;
 //  - nonlinear: everything else; Newton iterates on the union of their DOFs (and
-//    the speed_linear DOFs), selected by B.
+//    the speed_linear DOFs), selected by B. A nonlinear element that offers the
+//    SparseJacobian capability (found once at setup, unless
+//    MarcherOptions::sparse_jacobians is off) gives its Jacobians as local
+//    triplets; its slot then keeps no dense m x m matrices.
 // S(h) = (1-am)/(beta h^2) M + (1-af) gamma/(beta h) C_ref + (1-af) K_ref is
 // factorised once per step size (dense LDLT/LU for small models, sparse
 // SimplicialLDLT/SparseLU for large ones; LU when S is unsymmetric, as with
@@ -25,6 +28,7 @@
 #include <vector>
 
 #include "rub/elements/element.hpp"
+#include "rub/elements/sparse_jacobian.hpp"
 #include "rub/model/linear_model.hpp"
 #include "scheme.hpp"
 
@@ -42,8 +46,16 @@ struct ElementSlot {
   std::unique_ptr<History> committed, trial;
   Eigen::VectorXd q, v, f;   // local scratch
   Eigen::VectorXd f_committed;  // local force of the last accepted state
-  Eigen::MatrixXd dfdq, dfdv, jac;  // jac = d g / d z (see condensed_newton.hpp)
+  Eigen::MatrixXd dfdq, dfdv, jac;  // jac = d g / d z (see condensed_newton.hpp); empty
+                                    // (0 x 0) when sparse
   double jac_cv = 0.0;              // the dfdv factor of jac at the latest evaluation
+  // Non-null: the element's SparseJacobian (nonlinear slots only). Its Jacobians
+  // are the local triplets dfdq_t, dfdv_t (capacity max_jacobian_entries(), so
+  // evaluations do not allocate); jac = dfdq_t + jac_cv dfdv_t, entries with the
+  // same (row, column) summed.
+  const SparseJacobian* sparse = nullptr;
+  std::vector<Triplet> dfdq_t, dfdv_t;
+  std::vector<Index> touched;       // scratch: local indices of non-zero entries
   Eigen::MatrixXd c_ref, k_ref;     // speed_linear: local matrices at omega_ref
   bool active = false;              // Jacobian non-zero at the latest evaluation
   bool active_committed = false;    // ... at the last accepted state

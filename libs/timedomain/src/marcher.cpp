@@ -51,6 +51,17 @@ struct Marcher::Impl {
       e.v.setZero(m);
       e.f.setZero(m);
       e.f_committed.setZero(m);
+      if (e.kind == SlotKind::nonlinear && opt.sparse_jacobians)
+        e.sparse = dynamic_cast<const SparseJacobian*>(e.element);
+      if (e.sparse) {
+        // Triplets instead of the dense m x m matrices; reserved so that no
+        // evaluation allocates.
+        const auto cap = static_cast<size_t>(e.sparse->max_jacobian_entries());
+        e.dfdq_t.reserve(cap);
+        e.dfdv_t.reserve(cap);
+        e.touched.reserve(4 * cap);
+        continue;
+      }
       e.dfdq.setZero(m, m);
       e.dfdv.setZero(m, m);
       e.jac.setZero(m, m);

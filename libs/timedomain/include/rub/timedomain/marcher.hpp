@@ -23,6 +23,9 @@
 //    only (a small dense solve on the DOFs of the elements in contact), the
 //    full state recovered by one product; condensed_newton = false gives the
 //    full Newton reference.
+//    Elements with the SparseJacobian capability (annular_snub on a ring) give
+//    their Jacobians as triplets; sparse_jacobians = false forces their dense
+//    evaluate() instead (tests, benchmark).
 //  - step_controller.hpp: the local error estimate's norm, contact limits,
 //    rejection, halving and growth; fixed steps on a grid when !adaptive.
 // Counters in MarcherSummary (steps, rejected_steps, newton_iterations,
@@ -57,6 +60,8 @@ struct MarcherOptions {
   double dt_initial = 0.0;   // s; 0: dt_max / 16
   bool adaptive = true;      // false: fixed step dt_max (used for shooting)
   bool condensed_newton = true;  // false: full Newton, a factorisation per iteration (benchmark)
+  bool sparse_jacobians = true;  // false: dense Jacobians even from SparseJacobian elements
+                                 // (tests, benchmark)
   int max_newton_iterations = 25;
   // Tuning (defaults suit most runs; rubtm binds the ones a case file may set):
   double newton_tolerance = 1e-10;  // Newton converged: |residual_i| <= this * (|q_i| + q_ref)
