@@ -78,6 +78,7 @@ std::string json_raw(const std::filesystem::path& json, const std::string& key) 
   auto p = text.find(':', at + quoted.size()) + 1;
   while (p < text.size() && text[p] == ' ') ++p;
   if (text[p] == '"') return text.substr(p + 1, text.find('"', p + 1) - p - 1);
+  if (text[p] == '[') return text.substr(p + 1, text.find(']', p) - p - 1);
   const auto end = text.find_first_of(",\n}", p);
   return text.substr(p, end - p);
 }
@@ -88,6 +89,14 @@ double json_number(const std::filesystem::path& json, const std::string& key) {
 }
 std::string json_text(const std::filesystem::path& json, const std::string& key) {
   return json_raw(json, key);
+}
+
+std::vector<double> json_numbers(const std::filesystem::path& json, const std::string& key) {
+  std::vector<double> out;
+  std::stringstream items(json_raw(json, key));
+  for (std::string v; std::getline(items, v, ',');)
+    if (v.find_first_not_of(" \n") != std::string::npos) out.push_back(std::strtod(v.c_str(), nullptr));
+  return out;
 }
 
 bool plot(const std::vector<std::string>& args) {

@@ -35,6 +35,8 @@ Table read_table(const std::filesystem::path& csv);
 // A number or string field of a flat JSON object (summary.json).
 double json_number(const std::filesystem::path& json, const std::string& key);
 std::string json_text(const std::filesystem::path& json, const std::string& key);
+// An array of numbers of a flat JSON object ("turning_point_omegas": [1, 2]).
+std::vector<double> json_numbers(const std::filesystem::path& json, const std::string& key);
 
 // Runs scripts/rubplot.py with the given arguments (best effort: returns false
 // and prints why when /usr/bin/python3 or matplotlib is missing).

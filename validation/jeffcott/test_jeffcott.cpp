@@ -8,7 +8,8 @@
 //    circle of the same radius within 1e-3 whirling at the lag phi within 1e-3
 //    rad. The same closed form with the friction sign reversed differs by more
 //    than 1 % and its lag by 0.15 rad, so a wrong friction sense fails the checks.
-// 2. rubhb continues the orbit over 250..600 rad/s; its fold of the rub branch
+// 2. rubhb continues the orbit over 250..600 rad/s, through the fold of the rub
+//    branch and the corner where the small rub orbit meets the free orbit; its fold
 //    agrees with the closed-form fold within 1e-3. rubtm sweeps the speed up
 //    through the rub range at several rates (ramp): the orbit leaves the ring
 //    (jump-down) above the fold, within 8 % of the fold speed at 200 rad/s^2,
@@ -165,19 +166,39 @@ TEST_CASE("jeffcott: synchronous full annular rub radius, closed form vs rubhb v
 }
 
 TEST_CASE("jeffcott: speed sweep jump-down vs the rubhb fold") {
-  // rubhb over 250..600 rad/s: no contact, grazing near 265, the rub branch to its fold
-  // near 520, back along the unstable small rub orbit to grazing near 445, no contact again.
-  // The continuation cannot turn at that last grazing: there the small rub orbit and the
-  // free orbit meet at a corner (r = clearance, a non-smooth turning point), so rubhb
-  // stops there with "continuation lost" (exit 1) after passing the fold, which is all
-  // this suite needs.
+  // rubhb over 250..600 rad/s: no contact, grazing near 259, the rub branch to its fold
+  // near 525, back along the unstable small rub orbit to grazing near 445, and the free
+  // orbit again up to 600. At that last grazing the small rub orbit and the free orbit
+  // meet at a corner (r = clearance, a non-smooth turning point), which the
+  // continuation passes with its mirrored predictor: two turning points, one a corner
+  // at the speed where the free orbit radius equals the clearance.
   const fs::path hb = out_dir("branch_hb");
   const int rc = run_rubhb({case_file().string(), "-o", hb.string(), "--set",
                             "harmonic.harmonics=3", "--set", "harmonic.from_omega=250", "--set",
                             "harmonic.to_omega=600", "--set", "harmonic.max_step=4"});
   const std::string status = json_text(hb / "summary.json", "status");
   MESSAGE("jeffcott: rubhb continuation 250..600 rad/s: exit " << rc << ", " << status);
-  REQUIRE((rc == 0 || status == "continuation lost"));
+  REQUIRE(rc == 0);
+  REQUIRE(status == "ok");
+  CHECK(json_number(hb / "summary.json", "turning_points") == 2.0);
+  CHECK(json_number(hb / "summary.json", "corners") == 1.0);
+  {
+    // Grazing of the free orbit above resonance, by bisection of r_free = clearance.
+    double lo = 400.0, hi = 600.0;
+    for (int it = 0; it < 80; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (jeffcott_free_radius(kMass, kDamping, kStiffness, kMe, mid) > kClearance ? lo : hi) = mid;
+    }
+    const double w_graze = 0.5 * (lo + hi);
+    const std::vector<double> omegas = json_numbers(hb / "summary.json", "turning_point_omegas");
+    REQUIRE(omegas.size() == 2);
+    const double w_corner = omegas[1];
+    const double corner_err = std::abs(w_corner - w_graze) / w_graze;
+    MESSAGE("jeffcott: rubhb corner at " << w_corner << " rad/s vs free-orbit grazing "
+                                         << w_graze << ", rel err " << corner_err
+                                         << " (tol 1e-3)");
+    CHECK(corner_err < 1e-3);
+  }
   const Table frf = read_table(hb / "frf.csv");
   const auto& w = frf["omega"];
   const auto& a = frf["disk.x:h1"];

@@ -81,14 +81,13 @@ double first_harmonic(const Table& h, const std::string& name, size_t from, size
 
 TEST_CASE("seeding: HB points seed rubtm; the transient agrees with HB's stability verdict") {
   const fs::path case_file = case_path("seeding", "jeffcott_seed.toml");
-  // rubhb over 250..600 rad/s with point files. As in suite 4 the continuation stops at
-  // the corner where the small rub orbit meets the free orbit (r = clearance, near
-  // 445 rad/s; "continuation lost", exit 1) after the whole unstable branch.
+  // rubhb over 250..600 rad/s with point files: as in suite 4, through the fold of the
+  // rub branch and the corner where the small rub orbit meets the free orbit.
   const fs::path hb = out_dir("hb");
   const int rc = run_rubhb({case_file.string(), "-o", hb.string()});
   const std::string status = json_text(hb / "summary.json", "status");
   MESSAGE("seeding: rubhb 250..600 rad/s: exit " << rc << ", " << status);
-  REQUIRE((rc == 0 || status == "continuation lost"));
+  REQUIRE(rc == 0);
   const Table frf = read_table(hb / "frf.csv");
 
   // Two stable points on the large rub orbit, two unstable on the small one (well inside

@@ -111,6 +111,7 @@ void write_summary(const Case& c, const HarmonicSummary& s, double wall,
         << "  \"points\": " << s.points << ",\n"
         << "  \"turning_points\": " << s.turning_points << ",\n"
         << "  \"turning_point_omegas\": [" << omegas << "],\n"
+        << "  \"corners\": " << s.corners << ",\n"
         << "  \"corrector_iterations\": " << s.corrector_iterations << ",\n"
         << "  \"residual_evaluations\": " << s.residual_evaluations << ",\n"
         << "  \"jacobian_evaluations\": " << s.jacobian_evaluations << ",\n"

@@ -57,6 +57,44 @@ bool tangent_at(HarmonicSystem& system, const Eigen::VectorXd& x, double omega, 
   return true;
 }
 
+// A corner: a non-smooth turning point where two branches meet at an angle (a
+// contact branch closing onto the free orbit at grazing), where the arclength
+// hyperplane ahead of the last tangent t no longer cuts the branch. The mirrored
+// predictor t_m = (t_x, -t_omega) keeps the trend of the coefficients and
+// reverses the speed; a point is accepted when the corrector converges on the
+// hyperplane orthogonal to t_m and the point is not back on the branch just
+// followed. Steps from `ds` down to `ds_min` are tried.
+bool pass_corner(HarmonicSystem& system, const Eigen::VectorXd& x, double omega,
+                 const Eigen::VectorXd& tangent, double kappa, double ds, double ds_min,
+                 double force_scale, const HarmonicOptions& options, Eigen::VectorXd* xn,
+                 double* wn, Eigen::VectorXd* tn, double* step, CorrectorResult* cn) {
+  const Index dim = system.unknowns();
+  Eigen::VectorXd z(dim + 1);
+  z.head(dim) = kappa * x;
+  z[dim] = omega;
+  Eigen::VectorXd mirror = tangent;
+  mirror[dim] = -tangent[dim];
+  mirror.normalize();
+  for (double s = ds; s >= ds_min; s *= 0.5) {
+    const Eigen::VectorXd zp = z + s * mirror;
+    *xn = zp.head(dim) / kappa;
+    *wn = zp[dim];
+    if (!(*wn > 0.0)) continue;
+    *cn = correct_arclength(system, xn, wn, mirror, zp, kappa, s, force_scale, options);
+    if (!cn->converged) continue;
+    Eigen::VectorXd d(dim + 1);
+    d.head(dim) = kappa * *xn - z.head(dim);
+    d[dim] = *wn - omega;
+    const double len = d.norm();
+    // Back on the branch just followed: d along -t.
+    if (!(len > 0.0) || -d.dot(tangent) > 0.9 * len) continue;
+    if (!tangent_at(system, *xn, *wn, kappa, d / len, tn)) continue;
+    *step = s;
+    return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 Solution make_solution(HarmonicSystem& system, const Eigen::VectorXd& x, double omega,
@@ -172,6 +210,7 @@ HarmonicSummary continuation(HarmonicSystem& system, const HarmonicOptions& opti
     return stop("continuation lost", "no tangent at the first point: " + system.message());
 
   double ds = std::min(ds0, ds_max);
+  double ds_ok = ds;  // the last step that was accepted
   const double cos_max = std::cos(options.max_tangent_angle);
   Eigen::VectorXd z(dim + 1), zp(dim + 1), xn, tn;
   while (summary.points < options.max_points) {
@@ -191,16 +230,21 @@ HarmonicSummary continuation(HarmonicSystem& system, const HarmonicOptions& opti
       // kinks (a sample entering contact), where the tangent jumps at any step.
       if (ok && tn.dot(tangent) < cos_max && 0.5 * ds >= ds_min) ok = false;
     }
+    bool corner = false;
     if (!ok) {
       ds *= 0.5;
-      if (ds < ds_min)
+      if (ds >= ds_min) continue;
+      corner = pass_corner(system, x, omega, tangent, kappa, ds_ok, ds_min, force_scale, options,
+                           &xn, &wn, &tn, &ds, &cn);
+      if (!corner)
         return stop("continuation lost",
                     "the branch was lost after omega = " + number(omega) + " rad/s (step below "
                     "min_step = " + number(ds_min) + "): " + (cn.message.empty() ? system.message()
                                                                                  : cn.message));
-      continue;
+      summary.corrector_iterations += cn.iterations;
     }
-    const bool turned = (tn[dim] > 0.0) != (tangent[dim] > 0.0) && tn[dim] != 0.0;
+    const bool turned =
+        corner || ((tn[dim] > 0.0) != (tangent[dim] > 0.0) && tn[dim] != 0.0);
     if ((wn - to) * dir > 0.0) {
       // Passed the end: land on to_omega at fixed speed from the interpolated state.
       const double f = (to - omega) / (wn - omega);
@@ -214,9 +258,12 @@ HarmonicSummary continuation(HarmonicSystem& system, const HarmonicOptions& opti
     if ((wn - from) * dir < 0.0)
       return stop("ok", "the branch turned back below from_omega = " + number(from) + " rad/s");
     if (turned) {
-      // omega where the tangent's omega-component vanishes, by linear interpolation.
-      const double wt = omega + (wn - omega) * tangent[dim] / (tangent[dim] - tn[dim]);
+      // omega where the tangent's omega-component vanishes, by linear interpolation
+      // (at a corner: the last point before it).
+      const double wt =
+          corner ? omega : omega + (wn - omega) * tangent[dim] / (tangent[dim] - tn[dim]);
       ++summary.turning_points;
+      if (corner) ++summary.corners;
       summary.turning_point_omegas.push_back(wt);
       summary.turning_point_indices.push_back(summary.points);
     }
@@ -225,6 +272,7 @@ HarmonicSummary continuation(HarmonicSystem& system, const HarmonicOptions& opti
     omega = wn;
     tangent = tn;
     force_scale = std::max(cn.residual_scale, 1e-300);
+    ds_ok = ds;
     const double grow = static_cast<double>(options.target_iterations) / std::max(cn.iterations, 1);
     ds = std::clamp(ds * std::clamp(grow, 0.5, 2.0), ds_min, ds_max);
   }

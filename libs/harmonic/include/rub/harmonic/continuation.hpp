@@ -13,7 +13,14 @@
 //      (ds *= clamp(target_iterations / iterations, 1/2, 2)); on failure, or a
 //      tangent turning by more than max_tangent_angle, it is halved; below
 //      min_step the branch is lost ("continuation lost");
-//   4. a sign change of the omega-component of the tangent is a turning point.
+//   4. a sign change of the omega-component of the tangent is a turning point;
+//   5. where the step would fall below min_step, the branch may have a corner (a
+//      non-smooth turning point: a contact branch meeting the free orbit at
+//      grazing). A mirrored predictor (the coefficients' trend kept, the speed
+//      reversed) is tried from the last accepted step down to min_step; a point
+//      found that is not back on the branch just followed passes the corner,
+//      which counts as a turning point (and in `corners`). Otherwise the branch
+//      is lost ("continuation lost").
 // The start is the linear solution at from_omega, corrected at fixed speed.
 // Every accepted point is handed to the callback at once (so a writer can flush
 // as it goes); the points found before a failure stay delivered.

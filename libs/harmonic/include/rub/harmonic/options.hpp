@@ -63,6 +63,7 @@ struct HarmonicSummary {
   long turning_points = 0;
   std::vector<double> turning_point_omegas;  // rad/s, interpolated where d omega / ds = 0
   std::vector<long> turning_point_indices;   // index of the first point after each fold
+  long corners = 0;  // of the turning points, those passed as corners (non-smooth)
   long corrector_iterations = 0;
   long residual_evaluations = 0;
   long jacobian_evaluations = 0;
