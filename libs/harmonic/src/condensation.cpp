@@ -111,7 +111,13 @@ bool fill_block(Solver& lu, const Eigen::MatrixXcd& b, const std::vector<Index>&
                 const Eigen::VectorXcd& p, const Eigen::VectorXcd* dp, const Matrix* dd,
                 HarmonicBlock* blk) {
   const Index m = static_cast<Index>(nl.size());
-  blk->x = lu.solve(b);
+  // Eigen's triangular solve takes a reference to element (0, 0) of the right-hand
+  // side, undefined for an empty one (no non-linear DOFs): skip the solve then.
+  if (m > 0) {
+    blk->x = lu.solve(b);
+  } else {
+    blk->x.resize(b.rows(), 0);
+  }
   blk->z = lu.solve(p);
   Eigen::MatrixXcd r(m, m);
   blk->qlin.resize(m);
@@ -125,7 +131,10 @@ bool fill_block(Solver& lu, const Eigen::MatrixXcd& b, const std::vector<Index>&
     blk->s.resize(0, 0);
   }
   if (!blk->x.allFinite() || !blk->z.allFinite() || !blk->s.allFinite()) return false;
-  if (dd) {
+  if (dd && m == 0) {
+    blk->ds.resize(0, 0);
+    blk->dqlin.resize(0);
+  } else if (dd) {
     const Eigen::MatrixXcd y = lu.transpose().solve(b);
     const Eigen::MatrixXcd dr = -(y.transpose() * ((*dd) * blk->x));
     blk->ds = -(blk->s * dr * blk->s);
