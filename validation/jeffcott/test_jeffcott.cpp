@@ -92,14 +92,15 @@ TEST_CASE("jeffcott: synchronous full annular rub radius, closed form vs rubhb v
   MESSAGE("jeffcott: closed form at " << omega << " rad/s: r = " << r_ref << " m, lag " << lag_ref
                                       << " rad (reversed friction: r = " << flipped[0] << ")");
 
-  // rubhb, continued from 250 rad/s (no contact) to its last point at 400 rad/s (a single
-  // point from the linear guess does not converge: see the report). Tolerance 1e-6
-  // relative on h1; h2..h5 below 1e-9 r.
+  // rubhb, one point at the case's constant 400 rad/s. From the linear guess (the free
+  // orbit, lagging by nearly pi) the corrector does not converge, so rubhb follows the
+  // branch up from 200 rad/s and says so. Tolerance 1e-6 relative on h1; h2..h5 below
+  // 1e-9 r.
   const fs::path hb = out_dir("point_hb");
-  REQUIRE(run_rubhb({case_file().string(), "-o", hb.string(), "--set", "harmonic.from_omega=250",
-                     "--set", "harmonic.to_omega=400"}) == 0);
+  REQUIRE(run_rubhb({case_file().string(), "-o", hb.string()}) == 0);
+  MESSAGE("jeffcott: rubhb point: " << json_text(hb / "summary.json", "message"));
   const Table frf = read_table(hb / "frf.csv");
-  REQUIRE(frf.rows() > 2);
+  REQUIRE(frf.rows() == 1);
   const size_t last = frf.rows() - 1;
   REQUIRE(frf["omega"][last] == doctest::Approx(omega).epsilon(1e-12));
   CHECK(frf["stable"][last] == 1.0);

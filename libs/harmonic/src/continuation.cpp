@@ -131,12 +131,40 @@ HarmonicSummary solve_point(HarmonicSystem& system, double omega, const Harmonic
     finish(&summary, system, t0);
     return summary;
   }
-  const CorrectorResult c = correct_point(system, omega, &x, options);
+  CorrectorResult c = correct_point(system, omega, &x, options);
   summary.corrector_iterations = c.iterations;
+  std::string via;
+  if (!c.converged && !start && system.unknowns() > 0) {
+    // From the linear guess a strong rub point may not converge (the guess has the
+    // free orbit's phase): follow the branch up from a fraction of the speed, where
+    // the linear guess is closer, without stability on the way.
+    HarmonicOptions path = options;
+    path.stability = "none";
+    path.to_omega = omega;
+    for (double fraction : {0.5, 0.25}) {
+      path.from_omega = fraction * omega;
+      Eigen::VectorXd end;
+      const HarmonicSummary p = continuation(system, path, nullptr, &end);
+      summary.corrector_iterations += p.corrector_iterations;
+      if (!p.reached_end) continue;
+      x = end;
+      if (!system.prepare(omega, false)) break;
+      const CorrectorResult cc = correct_point(system, omega, &x, options);
+      summary.corrector_iterations += cc.iterations;
+      if (!cc.converged) continue;
+      c = cc;
+      via = "reached by continuation from " + number(path.from_omega) + " rad/s (" +
+            std::to_string(p.points) + " points, " + std::to_string(p.turning_points) +
+            " turning points): the linear guess did not converge";
+      break;
+    }
+  }
   if (!c.converged) {
     summary.status = "not converged";
     summary.message = "the point at omega = " + number(omega) + " rad/s did not converge: " +
                       c.message;
+    if (!start && system.unknowns() > 0)
+      summary.message += " (nor by continuation from 0.5 and 0.25 of the speed)";
     finish(&summary, system, t0);
     return summary;
   }
@@ -146,12 +174,13 @@ HarmonicSummary solve_point(HarmonicSystem& system, double omega, const Harmonic
   if (on_point) on_point(s);
   summary.points = 1;
   summary.reached_end = true;
+  summary.message = via;
   finish(&summary, system, t0);
   return summary;
 }
 
 HarmonicSummary continuation(HarmonicSystem& system, const HarmonicOptions& options,
-                             const PointCallback& on_point) {
+                             const PointCallback& on_point, Eigen::VectorXd* last) {
   options.validate();
   const auto t0 = Clock::now();
   HarmonicSummary summary;
@@ -252,7 +281,8 @@ HarmonicSummary continuation(HarmonicSystem& system, const HarmonicOptions& opti
       CorrectorResult ce = correct_point(system, to, &xe, options);
       summary.corrector_iterations += ce.iterations;
       if (ce.converged) emit(xe, to, ce);
-      summary.reached_end = true;
+      if (ce.converged && last) *last = xe;
+      summary.reached_end = ce.converged;
       return stop("ok", ce.converged ? "" : "the last point at to_omega did not converge");
     }
     if ((wn - from) * dir < 0.0)

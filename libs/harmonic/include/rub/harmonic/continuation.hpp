@@ -45,13 +45,19 @@ using PointCallback = std::function<void(const Solution&)>;
 Solution make_solution(HarmonicSystem& system, const Eigen::VectorXd& x, double omega,
                        const CorrectorResult& corrector, const HarmonicOptions& options);
 
-// One point at speed omega, from `start` (unknowns) or, if null, the linear solution.
+// One point at speed omega, from `start` (unknowns) or, if null, the linear
+// solution. When the linear guess does not converge (a strong rub point, whose
+// phase is far from the free orbit's), the branch is followed up by continuation
+// from 0.5, then 0.25, of the speed (no stability on the way) and the point is
+// corrected from its end; the summary's message then says so. The point found
+// that way is the one connected to the branch below.
 HarmonicSummary solve_point(HarmonicSystem& system, double omega, const HarmonicOptions& options,
                             const PointCallback& on_point, const Eigen::VectorXd* start = nullptr);
 
-// Continuation from options.from_omega to options.to_omega.
+// Continuation from options.from_omega to options.to_omega. `last`, if not null,
+// receives the unknowns of the point at to_omega when it is reached.
 HarmonicSummary continuation(HarmonicSystem& system, const HarmonicOptions& options,
-                             const PointCallback& on_point);
+                             const PointCallback& on_point, Eigen::VectorXd* last = nullptr);
 
 // Builds the system and runs one point (from_omega == to_omega) or a continuation.
 HarmonicSummary run_harmonic(const LinearModel& model, std::vector<const Element*> elements,
