@@ -110,3 +110,38 @@ TEST_CASE("HB of a forced gap oscillator converges in H to a long-transient refe
   CHECK(errors[2] < errors[1] / 3.0);
   CHECK(errors[3] < 3e-5);
 }
+
+TEST_CASE("a contact element raises the default samples to >= 16 H; the gap branch then continues") {
+  // With samples = 0 a smooth model takes the smallest power of two > 4 H (32 for
+  // H = 7); a non-smooth element (the gap) takes >= 16 H (128), which the
+  // continuation of this strongly hardening curve needs: at 32 samples the
+  // aliased contact force stalls the corrector near omega = 1.3.
+  const LinearModel model =
+      test::dense_model(kM * Eigen::MatrixXd::Identity(1, 1), kK * Eigen::MatrixXd::Identity(1, 1));
+  auto gap = make_gap_spring({0, kGround, 1.0, kKc, ""});
+  auto damper = make_dashpot({0, kGround, 0.05, ""});
+  auto load = make_harmonic_force({0, kF, 1.0, 0.0, ""});
+  HarmonicOptions o;
+  o.harmonics = 7;
+  o.stability = "none";
+  CHECK(o.resolved_samples() == 32);
+  CHECK(o.resolved_samples(false) == 128);
+  o.harmonics = 21;
+  CHECK(o.resolved_samples(false) == 512);
+  o.harmonics = 7;
+  {
+    HarmonicSystem smooth(model, {damper.get(), load.get()}, o);
+    CHECK(smooth.samples() == 32);
+  }
+  HarmonicSystem sys(model, {gap.get(), damper.get(), load.get()}, o);
+  CHECK(sys.samples() == 128);
+  o.from_omega = 0.5;
+  o.to_omega = 1.6;
+  long points = 0;
+  const auto summary = continuation(sys, o, [&points](const Solution&) { ++points; });
+  MESSAGE(summary.brief());
+  CHECK(summary.ok());
+  CHECK(summary.reached_end);
+  CHECK(summary.turning_points == 2);
+  CHECK(summary.samples == 128);
+}

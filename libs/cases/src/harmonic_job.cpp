@@ -120,7 +120,7 @@ void write_summary(const Case& c, const HarmonicSummary& s, double wall,
         << "  \"stability_time_s\": " << json_number(s.stability_time_s) << ",\n"
         << "  \"reached_end\": " << (s.reached_end ? "true" : "false") << ",\n"
         << "  \"harmonics\": " << c.harmonic.harmonics << ",\n"
-        << "  \"samples\": " << c.harmonic.resolved_samples() << ",\n"
+        << "  \"samples\": " << (s.samples > 0 ? s.samples : c.harmonic.resolved_samples()) << ",\n"
         << "  \"title\": " << json_string(c.title) << ",\n"
         << "  \"case\": "
         << json_string(std::filesystem::absolute(c.file).lexically_normal().string()) << ",\n"

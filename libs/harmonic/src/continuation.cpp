@@ -27,6 +27,7 @@ std::string number(double x) {
 
 void finish(HarmonicSummary* s, const HarmonicSystem& system, Clock::time_point t0) {
   s->wall_time_s = seconds_since(t0);
+  s->samples = system.samples();
   s->aft_time_s = system.stats().aft_s;
   s->linear_time_s = system.stats().linear_s;
   s->residual_evaluations = system.stats().residuals;

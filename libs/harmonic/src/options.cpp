@@ -29,10 +29,14 @@ void finite_non_negative(const std::string& key, double value) {
 
 }  // namespace
 
-int HarmonicOptions::resolved_samples() const {
+int HarmonicOptions::resolved_samples(bool smooth) const {
   if (samples > 0) return samples;
   int n = 4;
-  while (n <= 4 * harmonics) n *= 2;
+  if (smooth) {
+    while (n <= 4 * harmonics) n *= 2;
+  } else {
+    while (n < 16 * harmonics) n *= 2;
+  }
   return n;
 }
 

@@ -130,7 +130,7 @@ StabilityResult shooting_stability(const HarmonicSystem& system, const Solution&
   const Index n = system.model().size();
   const double period = s.period();
   const int steps = options.shooting_steps > 0 ? options.shooting_steps
-                                               : 16 * options.resolved_samples();
+                                               : 16 * system.samples();
   const auto schedule = constant_speed(s.omega);
   MarcherOptions mo;
   mo.scheme = Scheme::newmark;

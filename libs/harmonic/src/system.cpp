@@ -36,7 +36,6 @@ HarmonicSystem::HarmonicSystem(const LinearModel& model, std::vector<const Eleme
     : model_(model), all_(std::move(elements)) {
   options.validate();
   h_ = options.harmonics;
-  n_ = options.resolved_samples();
   nu_ = options.nu;
   for (const Element* e : all_) {
     RUB_DEMAND(e != nullptr);
@@ -52,8 +51,12 @@ HarmonicSystem::HarmonicSystem(const LinearModel& model, std::vector<const Eleme
     else
       nonlinear_.push_back(e);
   }
-  for (const Element* e : nonlinear_)
+  bool smooth = true;
+  for (const Element* e : nonlinear_) {
+    smooth = smooth && e->traits().smooth;
     for (Index d : e->dofs()) nl_.push_back(d);
+  }
+  n_ = options.resolved_samples(smooth);
   std::sort(nl_.begin(), nl_.end());
   nl_.erase(std::unique(nl_.begin(), nl_.end()), nl_.end());
   m_ = static_cast<Index>(nl_.size());

@@ -16,8 +16,9 @@ namespace rub {
 struct HarmonicOptions {
   // Discretisation.
   int harmonics = 7;  // H: harmonics of the base frequency w = omega / nu kept per DOF
-  int samples = 0;    // N time samples per period for AFT; 0: smallest power of two > 4H
-                      // (exact for cubic non-linearities); otherwise N > 2H
+  int samples = 0;    // N time samples per period for AFT; 0: the smallest power of two
+                      // > 4H (exact for cubic non-linearities), or >= 16H when a
+                      // non-linear element is not smooth (contact); otherwise N > 2H
   int nu = 1;         // omega / w: 1 for engine orders, > 1 for sub-harmonic solutions
 
   // Corrector (Ceres trust region on the HB residual).
@@ -49,8 +50,8 @@ struct HarmonicOptions {
 
   // Throws InputError "[harmonic] key = value: constraint".
   void validate() const;
-  // N actually used (resolves samples = 0).
-  int resolved_samples() const;
+  // N actually used (resolves samples = 0) for smooth or non-smooth elements.
+  int resolved_samples(bool smooth = true) const;
   bool is_continuation() const { return from_omega != to_omega; }
 };
 
@@ -60,6 +61,7 @@ struct HarmonicSummary {
   std::string status = "ok";
   std::string message;
   long points = 0;
+  int samples = 0;  // N used
   long turning_points = 0;
   std::vector<double> turning_point_omegas;  // rad/s, interpolated where d omega / ds = 0
   std::vector<long> turning_point_indices;   // index of the first point after each fold
