@@ -153,34 +153,31 @@ TEST_CASE("sparse Jacobians: an annular snub on a ring marches as with dense Jac
   auto unbalance = make_unbalance({.dof_x = 0, .dof_y = 1, .me = 2e-3});
   const std::vector<const Element*> elements{unbalance.get(), &snub};
   const auto schedule = constant_speed(2.0 * pi * 20.0);
+  // The same run with sparse (the default) and with dense Jacobians.
+  auto sparse_vs_dense = [&](MarcherOptions o, double duration) {
+    const Trace s = march(model, snub, elements, *schedule, o, duration);
+    o.sparse_jacobians = false;
+    const Trace d = march(model, snub, elements, *schedule, o, duration);
+    check_same(s, d);
+  };
   SUBCASE("condensed Newton, adaptive steps") {
     MarcherOptions o;
     o.tolerance = 1e-6;
     o.dt_max = 1e-4;
     o.newton_tolerance = 1e-12;
-    const Trace s = march(model, snub, elements, *schedule, o, 0.06);
-    o.sparse_jacobians = false;
-    const Trace d = march(model, snub, elements, *schedule, o, 0.06);
-    check_same(s, d);
+    sparse_vs_dense(o, 0.06);
   }
   SUBCASE("condensed Newton, fixed steps, each scheme") {
     for (Scheme sc : kSchemes) {
       CAPTURE(int(sc));
-      MarcherOptions o = fixed(sc, 2.5e-5);
-      const Trace s = march(model, snub, elements, *schedule, o, 0.03);
-      o.sparse_jacobians = false;
-      const Trace d = march(model, snub, elements, *schedule, o, 0.03);
-      check_same(s, d);
+      sparse_vs_dense(fixed(sc, 2.5e-5), 0.03);
     }
   }
   SUBCASE("full Newton") {
     MarcherOptions o = fixed(Scheme::generalized_alpha, 2.5e-5);
     o.condensed_newton = false;
     o.newton_tolerance = 1e-12;
-    const Trace s = march(model, snub, elements, *schedule, o, 0.03);
-    o.sparse_jacobians = false;
-    const Trace d = march(model, snub, elements, *schedule, o, 0.03);
-    check_same(s, d);
+    sparse_vs_dense(o, 0.03);
   }
 }
 
