@@ -3,10 +3,7 @@
 // by this executable while elements are evaluated repeatedly.
 #include <doctest/doctest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+#include "allocation_counter.hpp"
 #include "element_test_support.hpp"
 #include "ring_model.hpp"
 #include "rub/elements/annular_snub.hpp"
@@ -14,39 +11,6 @@
 #include "rub/elements/gyroscopic.hpp"
 #include "rub/elements/loads.hpp"
 #include "rub/elements/textbook.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-// glibc's own entry points, so that the interposed functions can forward to them.
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* malloc(std::size_t size) {
-  ++g_allocations;
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t n, std::size_t size) {
-  ++g_allocations;
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, std::size_t size) {
-  ++g_allocations;
-  return __libc_realloc(p, size);
-}
-}
-
-void* operator new(std::size_t size) {
-  if (void* p = std::malloc(size ? size : 1)) return p;  // counted by malloc
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace rub;
 using namespace rub::testing;
@@ -60,28 +24,28 @@ long allocations_of(const Element& e, int calls, double theta0, const Eigen::Vec
   Eigen::MatrixXd jq(n, n), jv(n, n);
   Eigen::Ref<Eigen::MatrixXd> rq(jq), rv(jv);
   Step s = step_at(0.0, theta0, 300.0);
-  const long before = g_allocations.load();
+  const long before = allocations();
   for (int i = 0; i < calls; ++i) {
     s.to.theta = theta0 + 0.013 * i;
     s.to.t = 1e-4 * i;
     e.evaluate(s, q, v, nullptr, f, &rq, &rv, nullptr);
     e.evaluate(s, q, v, nullptr, f, nullptr, nullptr, nullptr);
   }
-  return g_allocations.load() - before;
+  return allocations() - before;
 }
 
 }  // namespace
 
 TEST_CASE("the allocation counter sees allocations") {
-  const long before = g_allocations.load();
+  const long before = allocations();
   // Called as a function (new-expressions may be elided by the optimiser).
   void* p = ::operator new(64);
   ::operator delete(p);
-  CHECK(g_allocations.load() - before == 1);
-  const long eigen_before = g_allocations.load();
+  CHECK(allocations() - before == 1);
+  const long eigen_before = allocations();
   Eigen::VectorXd x = Eigen::VectorXd::Random(100);  // Eigen's heap storage: malloc
   CHECK(x.size() == 100);
-  CHECK(g_allocations.load() - eigen_before >= 1);
+  CHECK(allocations() - eigen_before >= 1);
 }
 
 TEST_CASE("annular_snub evaluate() does not allocate (rigid with profiles, and flexible ring)") {
@@ -114,12 +78,12 @@ TEST_CASE("annular_snub evaluate() does not allocate (rigid with profiles, and f
   tv.reserve(static_cast<size_t>(flexible.max_jacobian_entries()));
   Eigen::VectorXd vf = Eigen::VectorXd::Constant(qf.size(), 0.01);
   Step s = step_at(0.0, 0.0, 300.0);
-  const long before = g_allocations.load();
+  const long before = allocations();
   for (int i = 0; i < 1000; ++i) {
     s.to.theta = 0.013 * i;
     flexible.evaluate_sparse(s, qf, vf, nullptr, f, &tq, &tv, nullptr);
   }
-  CHECK(g_allocations.load() - before == 0);
+  CHECK(allocations() - before == 0);
   CHECK(!tq.empty());
 }
 

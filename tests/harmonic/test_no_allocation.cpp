@@ -1,33 +1,16 @@
 // The residual and Jacobian evaluation loop of harmonic balance does not
-// allocate: a counting global operator new sees zero allocations over many
-// evaluate() calls (residual, dr/dx and dr/domega) once the speed is prepared,
+// allocate: counting malloc and operator new (allocation_counter.hpp, so Eigen's
+// allocations count too) see zero allocations over many evaluate() calls
+// (residual, dr/dx and dr/domega) once the speed is prepared,
 // with history-free elements, an element with history (marched over two
 // periods) and a velocity- and speed-dependent element.
 
 #include <doctest/doctest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+#include "allocation_counter.hpp"
 #include "hb_models.hpp"
 #include "rub/harmonic/solution.hpp"
 #include "rub/harmonic/system.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace rub;
 
@@ -53,15 +36,15 @@ TEST_CASE("evaluate() does not allocate once the speed is prepared") {
   const double omega = 7.0;
   REQUIRE(sys.prepare(omega, true));
   REQUIRE(sys.evaluate(x, omega, rr, &jr, &dwr));
-  const long before = g_allocations.load();
+  const long before = testing::allocations();
   for (int i = 0; i < 20; ++i) {
     x[i % dim] += 1e-3;
     REQUIRE(sys.evaluate(x, omega, rr, nullptr, nullptr));
     REQUIRE(sys.evaluate(x, omega, rr, &jr, nullptr));
     REQUIRE(sys.evaluate(x, omega, rr, &jr, &dwr));
   }
-  CHECK(g_allocations.load() - before == 0);
+  CHECK(testing::allocations() - before == 0);
   // The counter works: a new speed refactorises (sparse LU allocates).
   REQUIRE(sys.evaluate(x, omega * 1.01, rr, &jr, &dwr));
-  CHECK(g_allocations.load() - before > 0);
+  CHECK(testing::allocations() - before > 0);
 }

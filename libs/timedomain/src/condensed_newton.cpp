@@ -321,7 +321,8 @@ StepResult StepSolver::solve_full(const StepInput& in, Index dense_limit) {
     residual_linear(in, x_, r_full_);
     for (Index i = 0; i < nb_; ++i) r_full_[b[static_cast<size_t>(i)]] -= w * g_[i];
     // Tangent S - (1-af) B G B^T, factorised afresh.
-    std::vector<Triplet> t;
+    std::vector<Triplet>& t = full_triplets_;
+    t.clear();
     for (ElementSlot& e : slots_) {
       if (e.kind != SlotKind::nonlinear && e.kind != SlotKind::speed_linear) continue;
       if (!e.active) continue;
@@ -352,7 +353,11 @@ StepResult StepSolver::solve_full(const StepInput& in, Index dense_limit) {
     const SparseMatrix tangent = base + gm;
     ++res.factorizations;
     if (dense) {
-      y_ = Eigen::PartialPivLU<Eigen::MatrixXd>(Eigen::MatrixXd(tangent)).solve(r_full_);
+      // Reused storage: the reference path should cost its factorisations, not
+      // the allocator's page faults.
+      full_dense_ = tangent;
+      full_lu_.compute(full_dense_);
+      y_ = full_lu_.solve(r_full_);
     } else {
       Eigen::SparseLU<SparseMatrix> lu;
       lu.compute(tangent);

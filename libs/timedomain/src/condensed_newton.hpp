@@ -109,6 +109,10 @@ class StepSolver {
   Eigen::MatrixXd gaa_, taa_;
   Eigen::VectorXd u_, rhs_a_, dza_;
   Eigen::PartialPivLU<Eigen::MatrixXd> small_lu_;
+  // Full Newton (the reference): tangent triplets and the dense tangent's storage.
+  std::vector<Triplet> full_triplets_;
+  Eigen::MatrixXd full_dense_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> full_lu_;
 };
 
 }  // namespace rub::detail
