@@ -266,6 +266,36 @@ TEST_CASE("--set overrides any key before checking") {
   CHECK(error_of(kBase, {"title.x=1"}).find("'title' is a value, not a table") != std::string::npos);
 }
 
+TEST_CASE("--unset removes a key or an element before the --set options") {
+  const std::string ramp = kBase.substr(0, kBase.find("[speed]")) +
+                           "[speed]\nschedule = \"ramp\"\nfrom_omega = 100.0\nto_omega = 300.0\n"
+                           "duration = 0.1\n" + kBase.substr(kBase.find("[[element]]"));
+  auto load = [&](std::vector<std::string> removals, std::vector<std::string> sets) {
+    LoadOptions o;
+    o.removals = std::move(removals);
+    o.overrides = std::move(sets);
+    return load_case_text(ramp, scratch("unset") / "case.toml", o);
+  };
+  // A ramp case switched to one speed: without the --unset its ramp keys are unknown.
+  CHECK_THROWS_WITH_AS(load({}, {"speed.schedule=constant", "speed.omega=250"}),
+                       doctest::Contains("[speed] unknown key"), InputError);
+  const Case c = load({"speed.from_omega", "speed.to_omega", "speed.duration"},
+                      {"speed.schedule=constant", "speed.omega=250"});
+  CHECK(c.schedule->at(0.05).omega == 250.0);
+  CHECK(c.resolved.find("from_omega") == std::string::npos);
+  // A whole element: the snub goes, the unbalance stays.
+  const Case free = load({"element.2"}, {});
+  REQUIRE(free.elements.size() == 1);
+  CHECK(free.element_types[0] == "unbalance");
+  // Errors name the --unset.
+  CHECK_THROWS_WITH_AS(load({"speed.omegaa"}, {}),
+                       doctest::Contains("--unset speed.omegaa: no key 'speed.omegaa'"), InputError);
+  CHECK_THROWS_WITH_AS(load({"element.3"}, {}),
+                       doctest::Contains("index 3 but 'element' has 2 entries"), InputError);
+  CHECK_THROWS_WITH_AS(load({"speed.duration=1"}, {}),
+                       doctest::Contains("expected a key without a value"), InputError);
+}
+
 TEST_CASE("the resolved case round-trips") {
   for (const char* name : {"jeffcott_snub.toml", "duffing.toml", "gap_oscillator.toml"}) {
     CAPTURE(name);

@@ -128,6 +128,7 @@ void bind_output(const TomlParams& out, const std::string& stem, Case* c) {
 
 Case build_case(toml::table& root, CaseContext& ctx, const std::filesystem::path& file,
                 const LoadOptions& options) {
+  for (const auto& r : options.removals) apply_removal(root, r, ctx);
   for (const auto& o : options.overrides) apply_override(root, o, ctx);
   if (!options.output_dir.empty()) {
     if (!root.contains("output")) root.insert("output", toml::table{});

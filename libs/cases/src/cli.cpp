@@ -41,7 +41,10 @@ void print_help(App app, const po::options_description& options) {
   std::cout << options << "\n";
   std::cout << "--set takes a dotted key path and a TOML value (a bare word is a string):\n"
                "  timedomain.dt_max=1e-5   element.2.clearance=2e-4 (or element[2].clearance;\n"
-               "  elements count from 1)   speed.schedule=ramp   output.channels='[\"disk.x\"]'\n\n";
+               "  elements count from 1)   speed.schedule=ramp   output.channels='[\"disk.x\"]'\n"
+               "--unset removes a key, e.g. to switch a ramp case to one speed:\n"
+               "  --set speed.schedule=constant --set speed.hz=50 --unset speed.from_hz\n"
+               "  --unset speed.to_hz --unset speed.duration\n\n";
   std::cout << "Exit status: 0 done, 1 analysis failed, 2 bad input";
   if (app == App::rubtm) std::cout << ", 130 interrupted";
   std::cout << ".\n\nExample:\n  " << name
@@ -65,6 +68,7 @@ int run(App app, const po::variables_map& vm, const std::vector<std::string>& se
   const char* name = name_of(app);
   LoadOptions load;
   load.overrides = sets;
+  if (vm.count("unset")) load.removals = vm["unset"].as<std::vector<std::string>>();
   load.purpose = app == App::rubtm ? CasePurpose::transient : CasePurpose::harmonic;
   std::filesystem::path restart;
   if (vm.count("restart")) {
@@ -115,7 +119,7 @@ int run(App app, const po::variables_map& vm, const std::vector<std::string>& se
     if (strip_comments(s.str()) != strip_comments(c.resolved))
       throw InputError((restart / "case.toml").string() +
                        ": the resolved case differs from the one this run was started with "
-                       "(restart with the same case file and --set options)");
+                       "(restart with the same case file and --set and --unset options)");
   }
   g_stop.store(false);
   job.stop = &g_stop;
@@ -151,6 +155,9 @@ int run_cli(App app, int argc, const char* const* argv) {
     ("check", "validate the case, print the resolved case (every default filled in) and run nothing")
     ("set", po::value<std::vector<std::string>>()->composing(),
      "override a case key: --set key=value (repeatable, applied in order before checking)")
+    ("unset", po::value<std::vector<std::string>>()->composing(),
+     "remove a case key or an [[element]]: --unset speed.duration, --unset element.3 "
+     "(repeatable, applied before the --set options)")
     ("output,o", po::value<std::string>(), "output folder (replaces [output] dir)")
     ("quiet,q", "no progress and no messages on success");
   if (app == App::rubtm)

@@ -7,6 +7,9 @@
 // A missing table on the way is created; element.N with N one past the last
 // [[element]] appends a new element table. A value that is not valid TOML is
 // taken as a bare string.
+//
+// --unset takes the same dotted path and removes that key, or that array entry
+// (element.2 removes the second [[element]]; later elements move up by one).
 
 #include "overrides.hpp"
 
@@ -145,6 +148,45 @@ void apply_override(toml::table& root, const std::string& text, CaseContext& ctx
     current = next;
   }
   ctx.overrides[canonical] = "--set " + text;
+}
+
+void apply_removal(toml::table& root, const std::string& path, CaseContext& ctx) {
+  const std::string text = path;
+  auto bad_unset = [&](const std::string& what) {
+    throw InputError(ctx.file + ": --unset " + text + ": " + what);
+  };
+  if (path.find('=') != std::string::npos) bad_unset("expected a key without a value");
+  const std::vector<Segment> segs = split_path(ctx, text, path);
+  toml::node* current = &root;
+  std::string canonical;
+  for (size_t k = 0; k < segs.size(); ++k) {
+    const Segment& s = segs[k];
+    const bool last = k + 1 == segs.size();
+    canonical += (canonical.empty() ? "" : ".") + (s.index > 0 ? std::to_string(s.index) : s.key);
+    if (s.index > 0) {
+      toml::array* a = current->as_array();
+      if (!a) bad_unset("'" + segs[k - 1].key + "' is not an array");
+      const auto n = static_cast<long>(a->size());
+      if (s.index > n)
+        bad_unset("index " + std::to_string(s.index) + " but '" + segs[k - 1].key + "' has " +
+                  std::to_string(n) + " entries");
+      if (last) {
+        a->erase(a->cbegin() + (s.index - 1));
+        break;
+      }
+      current = a->get(static_cast<size_t>(s.index - 1));
+      continue;
+    }
+    toml::table* t = current->as_table();
+    if (!t) bad_unset("'" + (k > 0 ? segs[k - 1].key : s.key) + "' is not a table");
+    if (!t->contains(s.key)) bad_unset("no key '" + canonical + "' in the case");
+    if (last) {
+      t->erase(s.key);
+      break;
+    }
+    current = t->get(s.key);
+  }
+  ctx.overrides[canonical] = "--unset " + text;
 }
 
 }  // namespace rub::detail

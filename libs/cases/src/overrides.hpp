@@ -14,4 +14,8 @@ namespace rub::detail {
 // InputError ("case.toml: --set ...: what") on a malformed override.
 void apply_override(toml::table& root, const std::string& text, CaseContext& ctx);
 
+// --unset key: removes a key (speed.duration) or a whole array entry
+// (element.3) from the parsed case. Throws InputError when the key is not there.
+void apply_removal(toml::table& root, const std::string& path, CaseContext& ctx);
+
 }  // namespace rub::detail

@@ -73,6 +73,7 @@ struct Case {
 enum class CasePurpose { any, transient, harmonic };
 
 struct LoadOptions {
+  std::vector<std::string> removals;     // --unset key, applied before the overrides
   std::vector<std::string> overrides;    // --set key=value, applied in order before checking
   std::filesystem::path output_dir;      // -o: replaces [output] dir when not empty
   CasePurpose purpose = CasePurpose::any;
