@@ -101,6 +101,21 @@ TEST_CASE("rubhb validates with --check and runs the Duffing example") {
   CHECK(r.code == 0);
   CHECK(slurp(out / "frf.csv").rfind("omega,stable,q1:h0,q1:h1", 0) == 0);
   CHECK(slurp(out / "case.toml").find("from_omega = 0.8") != std::string::npos);
+  CHECK(slurp(out / "summary.json").find("\"stability_unknown_points\": 0,") != std::string::npos);
+  // Hill's method above hill_max_size (n (2 H + 1) = 11 unknowns here): the points'
+  // stability is unknown; summary.json counts them and rubhb says so.
+  const Run skipped = run(RUB_RUBHB, {std::string(RUB_EXAMPLES_DIR) + "/duffing.toml", "-o",
+                                      out.string(), "--set", "harmonic.hill_max_size=10"});
+  CHECK(skipped.code == 0);
+  CHECK(skipped.err.find("rubhb: note: the stability of") != std::string::npos);
+  const std::string summary = slurp(out / "summary.json");
+  const std::string points = "\"points\": ";
+  const auto at = summary.find(points);
+  REQUIRE(at != std::string::npos);
+  const long n = std::stol(summary.substr(at + points.size()));
+  CHECK(n > 10);
+  CHECK(summary.find("\"stability_unknown_points\": " + std::to_string(n) + ",") !=
+        std::string::npos);
   fs::remove_all(out);
 }
 

@@ -97,8 +97,10 @@ class FrfWriter {
   long rows_ = 0;
 };
 
+// unknown: points whose stability was not computed (stability = "none", or Hill's
+// method above hill_max_size); frf.csv's `stable` reads 1 there.
 void write_summary(const Case& c, const HarmonicSummary& s, double wall,
-                   const std::filesystem::path& dir) {
+                   const std::filesystem::path& dir, long unknown = 0) {
   const std::filesystem::path tmp = dir / "summary.json.tmp";
   {
     std::ofstream out(tmp, std::ios::trunc);
@@ -109,6 +111,7 @@ void write_summary(const Case& c, const HarmonicSummary& s, double wall,
         << "  \"message\": " << json_string(s.message) << ",\n"
         << "  \"wall_time_s\": " << json_number(wall) << ",\n"
         << "  \"points\": " << s.points << ",\n"
+        << "  \"stability_unknown_points\": " << unknown << ",\n"
         << "  \"turning_points\": " << s.turning_points << ",\n"
         << "  \"turning_point_omegas\": [" << omegas << "],\n"
         << "  \"corners\": " << s.corners << ",\n"
@@ -147,12 +150,15 @@ HarmonicJobResult run_harmonic_job(const Case& c, const HarmonicJobOptions& opti
 
   const bool show = options.progress && !options.quiet;
   const double span = c.harmonic.to_omega - c.harmonic.from_omega;
+  long unknown = 0;
   const PointCallback on_point = [&](const Solution& s) {
     frf.add(s);
+    if (!s.stability_computed) ++unknown;
     if (show) {
       const double done = span != 0.0 ? (s.omega - c.harmonic.from_omega) / span : 1.0;
       std::printf("\rrubhb: point %ld  omega %.6g rad/s (%.1f Hz)  %s  %3.0f%% of the range  ",
-                  frf.rows(), s.omega, s.omega / (2 * M_PI), s.stable ? "stable  " : "unstable",
+                  frf.rows(), s.omega, s.omega / (2 * M_PI),
+                  !s.stability_computed ? "        " : s.stable ? "stable  " : "unstable",
                   100.0 * std::clamp(done, 0.0, 1.0));
       std::fflush(stdout);
     }
@@ -161,7 +167,13 @@ HarmonicJobResult run_harmonic_job(const Case& c, const HarmonicJobOptions& opti
   if (show) std::printf("\n");
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   summary.wall_time_s = wall;
-  write_summary(c, summary, wall, dir);
+  write_summary(c, summary, wall, dir, unknown);
+  if (unknown > 0 && c.harmonic.stability != "none" && !options.quiet)
+    std::fprintf(stderr,
+                 "rubhb: note: the stability of %ld of %ld points was not computed (Hill's method "
+                 "is skipped above [harmonic] hill_max_size = %d unknowns, or failed; try "
+                 "stability = \"shooting\" or \"both\"); frf.csv reads stable = 1 there\n",
+                 unknown, frf.rows(), c.harmonic.hill_max_size);
 
   HarmonicJobResult result;
   result.summary = summary;
