@@ -199,23 +199,33 @@ Elements make_elements(const LinearModel& model, int ring_nodes) {
   return out;
 }
 
+// Largest difference of disk.x (the 10 ms samples) between two runs, and the peak
+// of `scale`'s disk.x it is measured against.
+struct Deviation {
+  double max = 0.0, peak = 0.0;
+  double relative() const { return peak > 0.0 ? max / peak : 0.0; }
+};
+Deviation deviation(const Run& a, const Run& b, const Run& scale) {
+  Deviation d;
+  for (size_t i = 0; i < std::min(a.disk_x.size(), b.disk_x.size()); ++i) {
+    d.max = std::max(d.max, std::abs(a.disk_x[i] - b.disk_x[i]));
+    d.peak = std::max(d.peak, std::abs(scale.disk_x[i]));
+  }
+  return d;
+}
+
 // Sparse against dense Jacobians of the annular snub: per-step cost and ratio.
 // False when the two runs did not take the same steps.
 bool compare_jacobians(const char* name, const Run& sparse, const Run& dense) {
   const MarcherSummary &s = sparse.summary, &d = dense.summary;
   const double steps = double(std::max(s.steps, 1L));
-  double diff = 0.0, scale = 0.0;
-  for (size_t i = 0; i < std::min(sparse.disk_x.size(), dense.disk_x.size()); ++i) {
-    diff = std::max(diff, std::abs(sparse.disk_x[i] - dense.disk_x[i]));
-    scale = std::max(scale, std::abs(dense.disk_x[i]));
-  }
   std::printf("%s: per step sparse %.1f us (cpu %.1f us), dense %.1f us (cpu %.1f us); ratio "
               "dense / sparse: wall %.2f, cpu %.2f; steps %ld / %ld, Newton iterations %ld / "
               "%ld; disk.x differs by %.1e of its peak\n",
               name, 1e6 * s.wall_time_s / steps, 1e6 * sparse.cpu_s / steps,
               1e6 * d.wall_time_s / steps, 1e6 * dense.cpu_s / steps,
               d.wall_time_s / s.wall_time_s, dense.cpu_s / sparse.cpu_s, s.steps, d.steps,
-              s.newton_iterations, d.newton_iterations, scale > 0.0 ? diff / scale : 0.0);
+              s.newton_iterations, d.newton_iterations, deviation(sparse, dense, dense).relative());
   return s.steps == d.steps && s.rejected_steps == d.rejected_steps;
 }
 
@@ -290,14 +300,6 @@ int main(int argc, char** argv) {
                 full.cpu_s / condensed.cpu_s,
                 double(full.summary.factorizations) / double(condensed.summary.factorizations));
   // Accuracy: against the reference, disk.x every 10 ms and the peaks.
-  auto deviation = [&](const Run& r) {
-    double diff = 0.0, scale = 0.0;
-    for (size_t i = 0; i < std::min(r.disk_x.size(), reference.disk_x.size()); ++i) {
-      diff = std::max(diff, std::abs(r.disk_x[i] - reference.disk_x[i]));
-      scale = std::max(scale, std::abs(reference.disk_x[i]));
-    }
-    return scale > 0.0 ? diff / scale : 0.0;
-  };
   std::printf("reference response: peak disk radial %.4e m, peak casing radial %.4e m\n",
               reference.peak_disk, reference.peak_casing);
   for (const auto& [name, r] : {std::pair<const char*, const Run*>{"condensed", &condensed},
@@ -306,17 +308,13 @@ int main(int argc, char** argv) {
     std::printf("%-9s vs reference: peak disk radial %+.2f %%, peak casing radial %+.2f %%, "
                 "disk.x (10 ms samples) within %.2f %% of its peak\n",
                 name, 100.0 * (r->peak_disk / reference.peak_disk - 1.0),
-                100.0 * (r->peak_casing / reference.peak_casing - 1.0), 100.0 * deviation(*r));
+                100.0 * (r->peak_casing / reference.peak_casing - 1.0), 100.0 * deviation(*r, reference, reference).relative());
   }
-  double diff = 0.0, scale = 0.0;
-  for (size_t i = 0; i < std::min(condensed.disk_x.size(), full.disk_x.size()); ++i) {
-    diff = std::max(diff, std::abs(condensed.disk_x[i] - full.disk_x[i]));
-    scale = std::max(scale, std::abs(condensed.disk_x[i]));
-  }
+  const Deviation cf = deviation(condensed, full, condensed);
   if (!skip_full)
     std::printf("condensed vs full Newton: disk.x (10 ms samples) differs by %.2e m (%.2e of its "
                 "peak)\n",
-                diff, scale > 0 ? diff / scale : 0.0);
+                cf.max, cf.relative());
   std::printf("paper: ~6 minutes for a 102-DOF 5 s run; target here < 1 s on one core\n");
 
   // The annular snub's Jacobians: triplets (the default, above) against dense.

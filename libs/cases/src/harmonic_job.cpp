@@ -97,10 +97,11 @@ class FrfWriter {
   long rows_ = 0;
 };
 
-// unknown: points whose stability was not computed (stability = "none", or Hill's
-// method above hill_max_size); frf.csv's `stable` reads 1 there.
+// samples: the N used; unknown: points whose stability was not computed
+// (stability = "none", or Hill's method above hill_max_size or failed); frf.csv's
+// `stable` reads 1 there.
 void write_summary(const Case& c, const HarmonicSummary& s, double wall,
-                   const std::filesystem::path& dir, long unknown = 0) {
+                   const std::filesystem::path& dir, int samples, long unknown = 0) {
   const std::filesystem::path tmp = dir / "summary.json.tmp";
   {
     std::ofstream out(tmp, std::ios::trunc);
@@ -123,7 +124,7 @@ void write_summary(const Case& c, const HarmonicSummary& s, double wall,
         << "  \"stability_time_s\": " << json_number(s.stability_time_s) << ",\n"
         << "  \"reached_end\": " << (s.reached_end ? "true" : "false") << ",\n"
         << "  \"harmonics\": " << c.harmonic.harmonics << ",\n"
-        << "  \"samples\": " << (s.samples > 0 ? s.samples : c.harmonic.resolved_samples()) << ",\n"
+        << "  \"samples\": " << samples << ",\n"
         << "  \"title\": " << json_string(c.title) << ",\n"
         << "  \"case\": "
         << json_string(std::filesystem::absolute(c.file).lexically_normal().string()) << ",\n"
@@ -146,7 +147,8 @@ HarmonicJobResult run_harmonic_job(const Case& c, const HarmonicJobOptions& opti
   HarmonicSummary running;
   running.status = "running";
   running.message = "the run is in progress";
-  write_summary(c, running, 0.0, dir);
+  const int samples = resolved_samples(c.harmonic, c.all_elements());
+  write_summary(c, running, 0.0, dir, samples);
 
   const bool show = options.progress && !options.quiet;
   const double span = c.harmonic.to_omega - c.harmonic.from_omega;
@@ -167,7 +169,7 @@ HarmonicJobResult run_harmonic_job(const Case& c, const HarmonicJobOptions& opti
   if (show) std::printf("\n");
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   summary.wall_time_s = wall;
-  write_summary(c, summary, wall, dir, unknown);
+  write_summary(c, summary, wall, dir, samples, unknown);
   if (unknown > 0 && c.harmonic.stability != "none" && !options.quiet)
     std::fprintf(stderr,
                  "rubhb: note: the stability of %ld of %ld points was not computed (Hill's method "

@@ -121,6 +121,10 @@ Solution make_solution(HarmonicSystem& system, const Eigen::VectorXd& x, double 
   return s;
 }
 
+// Fractions of a point's speed from which solve_point follows the branch up when
+// the linear guess does not converge.
+constexpr double kFallbackFractions[] = {0.5, 0.25};
+
 HarmonicSummary solve_point(HarmonicSystem& system, double omega, const HarmonicOptions& options,
                             const PointCallback& on_point, const Eigen::VectorXd* start) {
   const auto t0 = Clock::now();
@@ -142,7 +146,7 @@ HarmonicSummary solve_point(HarmonicSystem& system, double omega, const Harmonic
     HarmonicOptions path = options;
     path.stability = "none";
     path.to_omega = omega;
-    for (double fraction : {0.5, 0.25}) {
+    for (double fraction : kFallbackFractions) {
       path.from_omega = fraction * omega;
       Eigen::VectorXd end;
       const HarmonicSummary p = continuation(system, path, nullptr, &end);
@@ -165,7 +169,8 @@ HarmonicSummary solve_point(HarmonicSystem& system, double omega, const Harmonic
     summary.message = "the point at omega = " + number(omega) + " rad/s did not converge: " +
                       c.message;
     if (!start && system.unknowns() > 0)
-      summary.message += " (nor by continuation from 0.5 and 0.25 of the speed)";
+      summary.message += " (nor by continuation from " + number(kFallbackFractions[0]) + " and " +
+                         number(kFallbackFractions[1]) + " of the speed)";
     finish(&summary, system, t0);
     return summary;
   }

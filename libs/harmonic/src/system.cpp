@@ -31,6 +31,15 @@ struct HarmonicSystem::Local {
   std::unique_ptr<History> initial, committed, trial;
 };
 
+int resolved_samples(const HarmonicOptions& options, const std::vector<const Element*>& elements) {
+  bool smooth = true;
+  for (const Element* e : elements) {
+    const Traits t = e->traits();
+    if (!t.linear && !t.state_independent) smooth = smooth && t.smooth;
+  }
+  return options.resolved_samples(smooth);
+}
+
 HarmonicSystem::HarmonicSystem(const LinearModel& model, std::vector<const Element*> elements,
                                const HarmonicOptions& options)
     : model_(model), all_(std::move(elements)) {
@@ -51,12 +60,9 @@ HarmonicSystem::HarmonicSystem(const LinearModel& model, std::vector<const Eleme
     else
       nonlinear_.push_back(e);
   }
-  bool smooth = true;
-  for (const Element* e : nonlinear_) {
-    smooth = smooth && e->traits().smooth;
+  for (const Element* e : nonlinear_)
     for (Index d : e->dofs()) nl_.push_back(d);
-  }
-  n_ = options.resolved_samples(smooth);
+  n_ = resolved_samples(options, nonlinear_);
   std::sort(nl_.begin(), nl_.end());
   nl_.erase(std::unique(nl_.begin(), nl_.end()), nl_.end());
   m_ = static_cast<Index>(nl_.size());

@@ -22,6 +22,18 @@ bool all_finite(const std::vector<Triplet>& t) {
   return true;
 }
 
+// Calls f(row, col, value) for each non-zero entry of a sparse slot's
+// jac = dfdq_t + jac_cv dfdv_t (local indices; entries with the same (row, col)
+// are visited separately and are to be summed).
+template <class F>
+void for_each_jac_entry(const ElementSlot& e, F&& f) {
+  for (const Triplet& x : e.dfdq_t)
+    if (x.value() != 0.0) f(x.row(), x.col(), x.value());
+  if (e.jac_cv == 0.0) return;
+  for (const Triplet& x : e.dfdv_t)
+    if (e.jac_cv * x.value() != 0.0) f(x.row(), x.col(), e.jac_cv * x.value());
+}
+
 }  // namespace
 
 StepSolver::StepSolver(const LinearPart& linear, std::vector<ElementSlot>& slots)
@@ -140,15 +152,10 @@ bool StepSolver::condensed_correction(const StepInput& in, const Factorization& 
       // The local indices of the non-zero entries, in increasing order (as the
       // dense scan below visits them).
       e.touched.clear();
-      auto touch = [&e](const std::vector<Triplet>& t, double f) {
-        for (const Triplet& x : t)
-          if (f * x.value() != 0.0) {
-            e.touched.push_back(x.row());
-            e.touched.push_back(x.col());
-          }
-      };
-      touch(e.dfdq_t, 1.0);
-      if (e.jac_cv != 0.0) touch(e.dfdv_t, e.jac_cv);
+      for_each_jac_entry(e, [&e](Index i, Index j, double) {
+        e.touched.push_back(i);
+        e.touched.push_back(j);
+      });
       std::sort(e.touched.begin(), e.touched.end());
       e.touched.erase(std::unique(e.touched.begin(), e.touched.end()), e.touched.end());
       for (Index i : e.touched) {
@@ -180,15 +187,11 @@ bool StepSolver::condensed_correction(const StepInput& in, const Factorization& 
   for (ElementSlot& e : slots_) {
     if ((e.kind != SlotKind::nonlinear && e.kind != SlotKind::speed_linear) || !e.active) continue;
     if (e.sparse) {
-      auto add = [&](const std::vector<Triplet>& t, double f) {
-        for (const Triplet& x : t) {
-          const Index ai = apos_[static_cast<size_t>(e.zmap[static_cast<size_t>(x.row())])];
-          const Index aj = apos_[static_cast<size_t>(e.zmap[static_cast<size_t>(x.col())])];
-          if (ai >= 0 && aj >= 0) gaa(ai, aj) += f * x.value();
-        }
-      };
-      add(e.dfdq_t, 1.0);
-      if (e.jac_cv != 0.0) add(e.dfdv_t, e.jac_cv);
+      for_each_jac_entry(e, [&](Index i, Index j, double value) {
+        const Index ai = apos_[static_cast<size_t>(e.zmap[static_cast<size_t>(i)])];
+        const Index aj = apos_[static_cast<size_t>(e.zmap[static_cast<size_t>(j)])];
+        if (ai >= 0 && aj >= 0) gaa(ai, aj) += value;
+      });
       continue;
     }
     const Index m = e.size();
@@ -332,14 +335,9 @@ StepResult StepSolver::solve_full(const StepInput& in, Index dense_limit) {
         return res;
       }
       if (e.sparse) {
-        auto add = [&](const std::vector<Triplet>& local, double f) {
-          for (const Triplet& x : local)
-            if (x.value() != 0.0)
-              t.emplace_back(e.dofs[static_cast<size_t>(x.row())],
-                             e.dofs[static_cast<size_t>(x.col())], -w * f * x.value());
-        };
-        add(e.dfdq_t, 1.0);
-        if (e.jac_cv != 0.0) add(e.dfdv_t, e.jac_cv);
+        for_each_jac_entry(e, [&](Index i, Index j, double value) {
+          t.emplace_back(e.dofs[static_cast<size_t>(i)], e.dofs[static_cast<size_t>(j)], -w * value);
+        });
         continue;
       }
       for (Index i = 0; i < e.size(); ++i)

@@ -44,6 +44,10 @@ struct EvaluationStats {
   double linear_s = 0.0;  // factorisations and condensation
 };
 
+// The AFT samples per period a HarmonicSystem of these elements uses:
+// options.resolved_samples(smooth), smooth when every non-linear element is.
+int resolved_samples(const HarmonicOptions& options, const std::vector<const Element*>& elements);
+
 class HarmonicSystem {
  public:
   // model and elements must outlive the system. options.validate() is called.
