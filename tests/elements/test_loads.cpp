@@ -6,6 +6,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
+
+#include <unistd.h>
 
 #include "element_test_support.hpp"
 #include "gradient_check.hpp"
@@ -46,7 +49,8 @@ TEST_CASE("unbalance: the force is minus the rotating mass times its acceleratio
 }
 
 TEST_CASE("table force: linear interpolation, held outside the table") {
-  const auto file = std::filesystem::temp_directory_path() / "rub_test_force.csv";
+  const auto file = std::filesystem::temp_directory_path() /
+                    ("rub_test_force_" + std::to_string(getpid()) + ".csv");
   std::ofstream(file) << "t,force\n0.0,0.0\n1.0,10.0\n3.0,-10.0\n";
   Eigen::MatrixXd mm = Eigen::MatrixXd::Identity(2, 2);
   const LinearModel model = model_of({"disk.x", "disk.y"}, mm, mm);

@@ -29,7 +29,6 @@ std::string shell_quote(const std::string& s) {
 }  // namespace
 
 std::filesystem::path source_dir() { return RUB_SOURCE_DIR; }
-std::filesystem::path output_root() { return RUB_VALIDATION_OUT; }
 std::filesystem::path case_path(const std::string& suite, const std::string& name) {
   return source_dir() / "validation" / suite / name;
 }

@@ -10,8 +10,9 @@
 
 namespace rub::validation {
 
-// Source tree root and a scratch output root for the suites (set by CMake:
-// RUB_SOURCE_DIR, RUB_VALIDATION_OUT).
+// Source tree root (RUB_SOURCE_DIR) and the suite's own scratch output root,
+// build/validation-out/<suite target> (suite_output.cpp, compiled into each suite
+// with its RUB_SUITE_OUT): no two suite variants write the same folder.
 std::filesystem::path source_dir();
 std::filesystem::path output_root();
 // A case file of a suite: validation/<suite>/<name>.

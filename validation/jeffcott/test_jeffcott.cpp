@@ -15,7 +15,7 @@
 //    (jump-down) above the fold, within 8 % of the fold speed at 200 rad/s^2,
 //    and each halving of the rate multiplies that distance by 0.5 to 0.8
 //    (slow passage through a saddle-node: delay ~ rate^(2/3), 2^(-2/3) = 0.63).
-// Plots in build/validation-out/jeffcott/: the HB branch with the swept radii
+// Plots in build/validation-out/<target>/jeffcott/: the HB branch with the swept radii
 // on top (sweep_over_hb.png), the orbits and histories (*/plots/).
 
 #include <doctest/doctest.h>
