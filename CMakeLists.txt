@@ -30,9 +30,10 @@ if(RUB_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# The libraries, in dependency order: apps -> cases -> harmonic -> timedomain -> elements -> model.
+# The libraries, in dependency order: apps -> cases -> harmonic -> timedomain -> structure -> elements -> model.
 add_subdirectory(libs/model)
 add_subdirectory(libs/elements)
+add_subdirectory(libs/structure)
 add_subdirectory(libs/timedomain)
 add_subdirectory(libs/harmonic)
 add_subdirectory(libs/cases)

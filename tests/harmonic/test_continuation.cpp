@@ -121,7 +121,7 @@ TEST_CASE("a lost branch keeps the points already delivered") {
   o.from_omega = 0.5;
   o.to_omega = 1.0;
   o.step = 0.05;
-  o.stability = "none";
+  o.stability = StabilityMethod::none;
   std::vector<double> omegas;
   const auto summary = run_harmonic(d.model, {&failing, d.damper.get(), d.load.get()}, o,
                                     [&omegas](const Solution& s) { omegas.push_back(s.omega); });
@@ -148,7 +148,8 @@ TEST_CASE("options are validated with the [harmonic] key in the message") {
         "[harmonic] harmonics = 0: must be >= 1");
   CHECK(message([](HarmonicOptions& o) { o.samples = 14; }).find("[harmonic] samples = 14") == 0);
   CHECK(message([](HarmonicOptions& o) { o.nu = 0; }).find("[harmonic] nu") == 0);
-  CHECK(message([](HarmonicOptions& o) { o.stability = "x"; }).find("[harmonic] stability") == 0);
+  CHECK(message([](HarmonicOptions& o) { o.hill_max_size = -1; }).find("[harmonic] hill_max_size") ==
+        0);
   CHECK(message([](HarmonicOptions& o) { o.min_step = 2, o.max_step = 1; })
             .find("[harmonic] min_step") == 0);
   CHECK(message([](HarmonicOptions& o) { o.max_points = 0; }).find("[harmonic] max_points") == 0);

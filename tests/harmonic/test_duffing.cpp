@@ -32,7 +32,7 @@ TEST_CASE("H = 1 Duffing equals the closed-form single-harmonic solution") {
   auto load = make_harmonic_force({0, f, 1.0, 0.0, ""});
   HarmonicOptions o;
   o.harmonics = 1;
-  o.stability = "none";
+  o.stability = StabilityMethod::none;
   o.tolerance = 1e-12;  // the checks below are at 1e-10 of F
   CHECK(o.resolved_samples() == 8);
   HarmonicSystem sys(model, {cubic.get(), damper.get(), load.get()}, o);

@@ -84,7 +84,7 @@ TEST_CASE("HB of a forced gap oscillator converges in H to a long-transient refe
     HarmonicOptions o;
     o.harmonics = h;
     o.samples = 512;
-    o.stability = "none";
+    o.stability = StabilityMethod::none;
     HarmonicSystem sys(model, {gap.get(), damper.get(), load.get()}, o);
     Solution got;
     // Start from the previous H's solution (padded) to stay on the same branch.
@@ -123,7 +123,7 @@ TEST_CASE("a contact element raises the default samples to >= 16 H; the gap bran
   auto load = make_harmonic_force({0, kF, 1.0, 0.0, ""});
   HarmonicOptions o;
   o.harmonics = 7;
-  o.stability = "none";
+  o.stability = StabilityMethod::none;
   CHECK(o.resolved_samples() == 32);
   CHECK(o.resolved_samples(false) == 128);
   o.harmonics = 21;

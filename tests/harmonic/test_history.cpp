@@ -33,7 +33,7 @@ TEST_CASE("HB with a hysteretic (history) element matches a long transient") {
   HarmonicOptions o;
   o.harmonics = 9;
   o.samples = 512;
-  o.stability = "none";
+  o.stability = StabilityMethod::none;
   o.from_omega = o.to_omega = omega;
   Solution hb;
   const auto summary = run_harmonic(model, {&jenkins, damper.get(), load.get()}, o,

@@ -69,7 +69,7 @@ TEST_CASE("a linear system equals the analytic receptance at every harmonic") {
   Chain ch;
   HarmonicOptions o;
   o.harmonics = 4;
-  o.stability = "none";
+  o.stability = StabilityMethod::none;
   for (double omega : {3.0, 6.2, 11.0}) {  // below, near and between the resonances
     o.from_omega = o.to_omega = omega;
     SUBCASE("no non-linear DOF") {
@@ -98,7 +98,7 @@ TEST_CASE("nu = 2: loads at engine order k appear at harmonic 2k of omega / 2") 
   HarmonicOptions o;
   o.harmonics = 7;
   o.nu = 2;
-  o.stability = "none";
+  o.stability = StabilityMethod::none;
   const double omega = 6.2;
   o.from_omega = o.to_omega = omega;
   Solution got;

@@ -39,7 +39,7 @@ TEST_CASE("Hill's method gives the Floquet multipliers of a damped linear oscill
   auto damper = make_dashpot({0, kGround, c, ""});
   auto load = make_harmonic_force({0, 1.0, 1.0, 0.0, ""});
   auto gap = make_gap_spring({0, kGround, 100.0, 1e3, ""});
-  for (const char* sorting : {"imaginary", "symmetric"}) {
+  for (HillSorting sorting : {HillSorting::imaginary, HillSorting::symmetric}) {
     HarmonicOptions o;
     o.harmonics = 6;
     o.hill_sorting = sorting;
@@ -74,7 +74,7 @@ TEST_CASE("shooting agrees with Hill on stable and unstable Duffing points") {
   o.to_omega = 1.6;
   o.step = 0.02;
   o.max_step = 0.1;
-  o.stability = "hill";
+  o.stability = StabilityMethod::hill;
   HarmonicSystem sys(model, {cubic.get(), damper.get(), load.get()}, o);
   std::vector<Solution> points;
   const auto summary = continuation(sys, o, [&points](const Solution& s) { points.push_back(s); });

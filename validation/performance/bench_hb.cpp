@@ -112,10 +112,10 @@ int main() {
     o.harmonics = 7;
     o.from_omega = 0.5;
     o.to_omega = 2.0;
-    for (const char* stability : {"hill", "none"}) {
+    for (StabilityMethod stability : {StabilityMethod::hill, StabilityMethod::none}) {
       o.stability = stability;
       const auto s = run_harmonic(model, {cubic.get(), damper.get(), load.get()}, o, {});
-      report(o.stability == "hill" ? "Duffing, Hill stability" : "Duffing, no stability", o, s);
+      report(o.stability == StabilityMethod::hill ? "Duffing, Hill stability" : "Duffing, no stability", o, s);
     }
   }
   {
@@ -128,14 +128,15 @@ int main() {
     o.samples = 512;
     o.from_omega = 0.5;
     o.to_omega = 2.0;
-    for (const char* stability : {"hill", "none"}) {
+    for (StabilityMethod stability : {StabilityMethod::hill, StabilityMethod::none}) {
       o.stability = stability;
       const auto s = run_harmonic(model, {gap.get(), damper.get(), load.get()}, o, {});
-      report(o.stability == "hill" ? "gap oscillator, Hill stability" : "gap oscillator, no stability",
+      report(o.stability == StabilityMethod::hill ? "gap oscillator, Hill stability"
+                                                  : "gap oscillator, no stability",
              o, s);
     }
     // Hill against shooting (the marcher's monodromy matrix) along the same curve.
-    o.stability = "hill";
+    o.stability = StabilityMethod::hill;
     HarmonicSystem sys(model, {gap.get(), damper.get(), load.get()}, o);
     std::vector<Solution> points;
     continuation(sys, o, [&points](const Solution& p) { points.push_back(p); });
@@ -172,7 +173,7 @@ int main() {
     o.harmonics = 7;
     o.from_omega = 0.5;
     o.to_omega = 1.4;  // superharmonic resonances of the first mode (1.57 rad/s)
-    o.stability = "none";
+    o.stability = StabilityMethod::none;
     const auto s = run_harmonic(model, {cubic.get(), damper.get(), load.get()}, o, {});
     report("400-DOF chain + tip cubic spring", o, s);
   }

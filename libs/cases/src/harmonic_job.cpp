@@ -170,7 +170,7 @@ HarmonicJobResult run_harmonic_job(const Case& c, const HarmonicJobOptions& opti
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   summary.wall_time_s = wall;
   write_summary(c, summary, wall, dir, samples, unknown);
-  if (unknown > 0 && c.harmonic.stability != "none" && !options.quiet)
+  if (unknown > 0 && c.harmonic.stability != StabilityMethod::none && !options.quiet)
     std::fprintf(stderr,
                  "rubhb: note: the stability of %ld of %ld points was not computed (Hill's method "
                  "is skipped above [harmonic] hill_max_size = %d unknowns, or failed; try "

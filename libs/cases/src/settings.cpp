@@ -24,6 +24,36 @@ int at_least(const TomlParams& p, std::string_view key, long x, long lo) {
   return static_cast<int>(x);
 }
 
+// The value of a string key among named choices; an unknown name is an error
+// naming the key and the choices. The default is recorded under its name.
+template <class Enum, size_t N>
+Enum choice(const TomlParams& p, std::string_view key, Enum fallback,
+            const std::pair<const char*, Enum> (&names)[N]) {
+  const char* fallback_name = names[0].first;
+  for (const auto& [name, value] : names)
+    if (value == fallback) fallback_name = name;
+  const std::string text = p.string_or(key, fallback_name);
+  std::string list;
+  for (size_t i = 0; i < N; ++i) {
+    if (text == names[i].first) return names[i].second;
+    list += (i == 0 ? "" : i + 1 == N ? " or " : ", ") + std::string(names[i].first);
+  }
+  throw p.error(key, "must be " + list);
+}
+
+constexpr std::pair<const char*, CorrectorSolver> kCorrectorSolvers[] = {
+    {"auto", CorrectorSolver::automatic},
+    {"dense_qr", CorrectorSolver::dense_qr},
+    {"dense_normal_cholesky", CorrectorSolver::dense_normal_cholesky},
+    {"sparse_normal_cholesky", CorrectorSolver::sparse_normal_cholesky}};
+constexpr std::pair<const char*, StabilityMethod> kStabilityMethods[] = {
+    {"hill", StabilityMethod::hill},
+    {"shooting", StabilityMethod::shooting},
+    {"both", StabilityMethod::both},
+    {"none", StabilityMethod::none}};
+constexpr std::pair<const char*, HillSorting> kHillSortings[] = {
+    {"imaginary", HillSorting::imaginary}, {"symmetric", HillSorting::symmetric}};
+
 }  // namespace
 
 void bind_timedomain(const TomlParams& p, CasePurpose purpose, MarcherOptions* o,
@@ -90,13 +120,13 @@ void bind_harmonic(const TomlParams& p, double omega0, HarmonicOptions* h) {
   h->tolerance = p.number_or("tolerance", d.tolerance);
   h->absolute_tolerance = p.number_or("absolute_tolerance", d.absolute_tolerance);
   h->max_iterations = integer("max_iterations", d.max_iterations);
-  h->linear_solver = p.string_or("linear_solver", d.linear_solver);
+  h->linear_solver = choice(p, "linear_solver", d.linear_solver, kCorrectorSolvers);
   h->max_points = integer("max_points", d.max_points);
   h->target_iterations = integer("target_iterations", d.target_iterations);
   h->max_tangent_angle = p.number_or("max_tangent_angle", d.max_tangent_angle);
   h->amplitude_scale = p.number_or("amplitude_scale", d.amplitude_scale);
-  h->stability = p.string_or("stability", d.stability);
-  h->hill_sorting = p.string_or("hill_sorting", d.hill_sorting);
+  h->stability = choice(p, "stability", d.stability, kStabilityMethods);
+  h->hill_sorting = choice(p, "hill_sorting", d.hill_sorting, kHillSortings);
   h->hill_max_size = integer("hill_max_size", d.hill_max_size);
   h->shooting_steps = integer("shooting_steps", d.shooting_steps);
   h->stability_tolerance = p.number_or("stability_tolerance", d.stability_tolerance);

@@ -19,46 +19,21 @@ namespace {
 using Complex = std::complex<double>;
 using ComplexSparse = Eigen::SparseMatrix<Complex>;
 
-SparseMatrix from_triplets(Index n, const std::vector<Triplet>& triplets) {
-  SparseMatrix a(n, n);
-  a.setFromTriplets(triplets.begin(), triplets.end());
-  return a;
-}
-
 }  // namespace
 
-LinearPart::LinearPart(const LinearModel& model, std::vector<const Element*> linear,
-                       std::vector<const Element*> loads, std::vector<Index> nonlinear_dofs,
+LinearPart::LinearPart(const LinearStructure& structure, std::vector<Index> nonlinear_dofs,
                        int harmonics, int samples, int nu)
-    : model_(model),
-      linear_(std::move(linear)),
-      loads_(std::move(loads)),
+    : structure_(structure),
+      model_(structure.model()),
+      loads_(structure.elements_with({ElementRole::load})),
       nl_(std::move(nonlinear_dofs)),
+      load_rows_(structure.dofs_of({ElementRole::load})),
       h_(harmonics),
       n_(samples),
       nu_(nu),
       aft_(harmonics, samples),
       blocks_(static_cast<size_t>(harmonics + 1)),
-      loads_k_(static_cast<size_t>(harmonics + 1)) {
-  for (const Element* e : loads_)
-    for (Index d : e->dofs()) load_rows_.push_back(d);
-  std::sort(load_rows_.begin(), load_rows_.end());
-  load_rows_.erase(std::unique(load_rows_.begin(), load_rows_.end()), load_rows_.end());
-}
-
-SparseMatrix LinearPart::stiffness(double omega) const {
-  std::vector<Triplet> t;
-  for (const Element* e : linear_) e->linear_matrices(omega, nullptr, &t);
-  SparseMatrix k = model_.stiffness_at(omega);
-  if (!t.empty()) k += from_triplets(model_.size(), t);
-  return k;
-}
-
-SparseMatrix LinearPart::damping(double omega) const {
-  std::vector<Triplet> t;
-  for (const Element* e : linear_) e->linear_matrices(omega, &t, nullptr);
-  return from_triplets(model_.size(), t);
-}
+      loads_k_(static_cast<size_t>(harmonics + 1)) {}
 
 bool LinearPart::load_amplitudes(double omega, std::vector<Eigen::VectorXcd>* out) {
   const Index n = model_.size();

@@ -109,9 +109,10 @@ Solution make_solution(HarmonicSystem& system, const Eigen::VectorXd& x, double 
   s.residual_scale = corrector.residual_scale;
   s.iterations = corrector.iterations;
   StabilityResult st;
-  if (options.stability == "hill" || options.stability == "both")
+  const StabilityMethod method = options.stability;
+  if (method == StabilityMethod::hill || method == StabilityMethod::both)
     st = hill_stability(system, x, omega, options);
-  if (options.stability == "shooting" || (options.stability == "both" && !st.computed))
+  if (method == StabilityMethod::shooting || (method == StabilityMethod::both && !st.computed))
     st = shooting_stability(system, s, options);
   s.stability_computed = st.computed;
   s.stable = st.computed ? st.stable : true;
@@ -144,7 +145,7 @@ HarmonicSummary solve_point(HarmonicSystem& system, double omega, const Harmonic
     // free orbit's phase): follow the branch up from a fraction of the speed, where
     // the linear guess is closer, without stability on the way.
     HarmonicOptions path = options;
-    path.stability = "none";
+    path.stability = StabilityMethod::none;
     path.to_omega = omega;
     for (double fraction : kFallbackFractions) {
       path.from_omega = fraction * omega;

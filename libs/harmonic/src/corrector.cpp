@@ -110,10 +110,10 @@ class RootReached final : public ceres::IterationCallback {
   const HarmonicOptions& options_;
 };
 
-ceres::LinearSolverType choose_solver(const std::string& name, Index size) {
-  if (name == "dense_qr") return ceres::DENSE_QR;
-  if (name == "dense_normal_cholesky") return ceres::DENSE_NORMAL_CHOLESKY;
-  if (name == "sparse_normal_cholesky" && sparse_linear_solver_available())
+ceres::LinearSolverType choose_solver(CorrectorSolver choice, Index size) {
+  if (choice == CorrectorSolver::dense_qr) return ceres::DENSE_QR;
+  if (choice == CorrectorSolver::dense_normal_cholesky) return ceres::DENSE_NORMAL_CHOLESKY;
+  if (choice == CorrectorSolver::sparse_normal_cholesky && sparse_linear_solver_available())
     return ceres::SPARSE_NORMAL_CHOLESKY;
   // auto: the Jacobian is one dense block, so the dense solvers are the right
   // ones; QR is the more robust, normal equations the faster for large blocks.

@@ -19,9 +19,6 @@ std::string number(double x) {
 [[noreturn]] void bad(const std::string& key, double value, const std::string& what) {
   throw InputError("[harmonic] " + key + " = " + number(value) + ": " + what);
 }
-[[noreturn]] void bad(const std::string& key, const std::string& value, const std::string& what) {
-  throw InputError("[harmonic] " + key + " = \"" + value + "\": " + what);
-}
 
 void finite_non_negative(const std::string& key, double value) {
   if (!std::isfinite(value) || value < 0.0) bad(key, value, "must be finite and >= 0");
@@ -50,10 +47,6 @@ void HarmonicOptions::validate() const {
   if (!(tolerance > 0.0) || !(tolerance < 1.0)) bad("tolerance", tolerance, "must be in (0, 1)");
   finite_non_negative("absolute_tolerance", absolute_tolerance);
   if (max_iterations < 1) bad("max_iterations", max_iterations, "must be >= 1");
-  if (linear_solver != "auto" && linear_solver != "dense_qr" &&
-      linear_solver != "dense_normal_cholesky" && linear_solver != "sparse_normal_cholesky")
-    bad("linear_solver", linear_solver,
-        "must be auto, dense_qr, dense_normal_cholesky or sparse_normal_cholesky");
   if (!std::isfinite(from_omega) || from_omega < 0.0)
     bad("from_omega", from_omega, "must be finite and >= 0");
   if (!std::isfinite(to_omega) || to_omega < 0.0)
@@ -70,11 +63,6 @@ void HarmonicOptions::validate() const {
   if (!(max_tangent_angle > 0.0) || max_tangent_angle > 3.14159)
     bad("max_tangent_angle", max_tangent_angle, "must be in (0, pi) rad");
   finite_non_negative("amplitude_scale", amplitude_scale);
-  if (stability != "hill" && stability != "shooting" && stability != "both" &&
-      stability != "none")
-    bad("stability", stability, "must be hill, shooting, both or none");
-  if (hill_sorting != "imaginary" && hill_sorting != "symmetric")
-    bad("hill_sorting", hill_sorting, "must be imaginary or symmetric");
   if (hill_max_size < 0) bad("hill_max_size", hill_max_size, "must be >= 0");
   if (shooting_steps < 0) bad("shooting_steps", shooting_steps, "must be >= 0 (0: 16 N)");
   finite_non_negative("stability_tolerance", stability_tolerance);

@@ -90,14 +90,14 @@ StabilityResult hill_stability(HarmonicSystem& system, const Eigen::VectorXd& x,
     a.block(dim + ci * n, 0, n, dim) = -mlu.solve(d0.middleRows(ci * n, n));
     a.block(dim + ci * n, dim, n, dim) = -mlu.solve(d1.middleRows(ci * n, n));
   }
-  Eigen::EigenSolver<Eigen::MatrixXd> es(a, options.hill_sorting == "symmetric");
+  Eigen::EigenSolver<Eigen::MatrixXd> es(a, options.hill_sorting == HillSorting::symmetric);
   if (es.info() != Eigen::Success) {
     out.message = "Hill's method: the eigenvalue solver failed";
     return out;
   }
   const Eigen::VectorXcd lambda = es.eigenvalues();
   std::vector<double> key(static_cast<size_t>(2 * dim));
-  if (options.hill_sorting == "symmetric") {
+  if (options.hill_sorting == HillSorting::symmetric) {
     const Eigen::MatrixXcd v = es.eigenvectors();
     for (Index e = 0; e < 2 * dim; ++e) {
       double total = 0.0, moment = 0.0;

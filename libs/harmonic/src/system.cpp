@@ -33,42 +33,26 @@ struct HarmonicSystem::Local {
 
 int resolved_samples(const HarmonicOptions& options, const std::vector<const Element*>& elements) {
   bool smooth = true;
-  for (const Element* e : elements) {
-    const Traits t = e->traits();
-    if (!t.linear && !t.state_independent) smooth = smooth && t.smooth;
-  }
+  for (const Element* e : elements)
+    if (classify_element(*e) == ElementRole::nonlinear) smooth = smooth && e->traits().smooth;
   return options.resolved_samples(smooth);
 }
 
 HarmonicSystem::HarmonicSystem(const LinearModel& model, std::vector<const Element*> elements,
                                const HarmonicOptions& options)
-    : model_(model), all_(std::move(elements)) {
+    : model_(model),
+      all_(std::move(elements)),
+      structure_(model_, all_),
+      nonlinear_(structure_.elements_with({ElementRole::nonlinear})),
+      nl_(structure_.dofs_of({ElementRole::nonlinear})) {
   options.validate();
   h_ = options.harmonics;
   nu_ = options.nu;
-  for (const Element* e : all_) {
-    RUB_DEMAND(e != nullptr);
-    for (Index d : e->dofs())
-      if (d < 0 || d >= model_.size())
-        throw InputError(e->describe() + ": dof row " + std::to_string(d) +
-                         " is not in the model (" + std::to_string(model_.size()) + " rows)");
-    const Traits t = e->traits();
-    if (t.linear)
-      linear_elems_.push_back(e);
-    else if (t.state_independent)
-      loads_.push_back(e);
-    else
-      nonlinear_.push_back(e);
-  }
-  for (const Element* e : nonlinear_)
-    for (Index d : e->dofs()) nl_.push_back(d);
   n_ = resolved_samples(options, nonlinear_);
-  std::sort(nl_.begin(), nl_.end());
-  nl_.erase(std::unique(nl_.begin(), nl_.end()), nl_.end());
   m_ = static_cast<Index>(nl_.size());
 
   aft_ = std::make_unique<Aft>(h_, n_);
-  linear_ = std::make_unique<LinearPart>(model_, linear_elems_, loads_, nl_, h_, n_, nu_);
+  linear_ = std::make_unique<LinearPart>(structure_, nl_, h_, n_, nu_);
 
   std::map<std::pair<Index, Index>, Index> pair_index;
   for (const Element* e : nonlinear_) {

@@ -10,22 +10,11 @@
 namespace rub::detail {
 namespace {
 
-SparseMatrix from_triplets(Index n, const std::vector<Triplet>& t) {
-  SparseMatrix m(n, n);
-  m.setFromTriplets(t.begin(), t.end());
-  return m;
-}
-
 double max_abs(const SparseMatrix& a) {
   double m = 0.0;
   for (Index k = 0; k < a.outerSize(); ++k)
     for (SparseMatrix::InnerIterator it(a, k); it; ++it) m = std::max(m, std::abs(it.value()));
   return m;
-}
-
-bool nearly_equal(const SparseMatrix& a, const SparseMatrix& b) {
-  const double scale = std::max(max_abs(a), max_abs(b));
-  return max_abs(SparseMatrix(a - b)) <= 1e-13 * scale;
 }
 
 bool is_symmetric(const SparseMatrix& a) {
@@ -46,48 +35,30 @@ void localise(const std::vector<Triplet>& t, const std::vector<Index>& dofs, Eig
   for (const Triplet& x : t) out(local(x.row()), local(x.col())) += x.value();
 }
 
+std::vector<const Element*> elements_of(const std::vector<ElementSlot>& slots) {
+  std::vector<const Element*> out;
+  for (const ElementSlot& s : slots) out.push_back(s.element);
+  return out;
+}
+
 }  // namespace
 
 LinearPart::LinearPart(const LinearModel& model, std::vector<ElementSlot>& slots,
                        Index dense_limit)
-    : model_(model), n_(model.size()), dense_(model.size() <= dense_limit) {
-  std::vector<Triplet> c_fold, k_fold;
-  // Speeds at which the linear elements are probed for speed dependence.
-  constexpr double kProbe[] = {0.0, 377.0, 1234.5};
-  for (ElementSlot& s : slots) {
-    const Element& e = *s.element;
-    s.traits = e.traits();
-    const auto d = e.dofs();
+    : model_(model),
+      n_(model.size()),
+      structure_(model, elements_of(slots)),
+      dense_(model.size() <= dense_limit) {
+  for (size_t i = 0; i < slots.size(); ++i) {
+    ElementSlot& s = slots[i];
+    s.traits = s.element->traits();
+    const auto d = s.element->dofs();
     s.dofs.assign(d.begin(), d.end());
-    for (Index g : s.dofs) RUB_DEMAND(g >= 0 && g < n_, "an element DOF lies outside the model");
-    if (s.traits.state_independent) {
-      s.kind = SlotKind::load;
-      continue;
-    }
-    s.kind = SlotKind::nonlinear;
-    if (!s.traits.linear || s.traits.has_history) continue;
-    std::vector<Triplet> c[3], k[3];
-    bool linear = true;
-    for (int i = 0; i < 3; ++i) linear = linear && e.linear_matrices(kProbe[i], &c[i], &k[i]);
-    if (!linear) continue;
-    const SparseMatrix c0 = from_triplets(n_, c[0]), k0 = from_triplets(n_, k[0]);
-    bool constant = true;
-    for (int i = 1; i < 3; ++i)
-      constant = constant && nearly_equal(c0, from_triplets(n_, c[i])) &&
-                 nearly_equal(k0, from_triplets(n_, k[i]));
-    if (constant) {
-      s.kind = SlotKind::folded;
-      c_fold.insert(c_fold.end(), c[0].begin(), c[0].end());
-      k_fold.insert(k_fold.end(), k[0].begin(), k[0].end());
-    } else {
-      s.kind = SlotKind::speed_linear;
-      speed_dependent_ = true;
-    }
+    s.kind = structure_.role(i);
   }
-  speed_dependent_ = speed_dependent_ || model.speed_dependent();
-
-  c_const_ = from_triplets(n_, c_fold);
-  k_const_ = from_triplets(n_, k_fold);
+  speed_dependent_ = structure_.speed_dependent();
+  c_const_ = structure_.folded_damping();
+  k_const_ = structure_.folded_stiffness();
   if (!model.speed_dependent()) {
     k_const_ = k_const_ + model.stiffness();
   } else {
@@ -101,11 +72,7 @@ LinearPart::LinearPart(const LinearModel& model, std::vector<ElementSlot>& slots
   }
 
   // B: the union of the DOFs Newton iterates on, sorted.
-  for (const ElementSlot& s : slots)
-    if (s.kind == SlotKind::nonlinear || s.kind == SlotKind::speed_linear)
-      b_dofs_.insert(b_dofs_.end(), s.dofs.begin(), s.dofs.end());
-  std::sort(b_dofs_.begin(), b_dofs_.end());
-  b_dofs_.erase(std::unique(b_dofs_.begin(), b_dofs_.end()), b_dofs_.end());
+  b_dofs_ = structure_.dofs_of({SlotKind::nonlinear, SlotKind::speed_linear});
   for (ElementSlot& s : slots) {
     if (s.kind != SlotKind::nonlinear && s.kind != SlotKind::speed_linear) continue;
     s.zmap.clear();
@@ -172,8 +139,8 @@ void LinearPart::set_reference(double omega, std::vector<ElementSlot>& slots) {
     ct.insert(ct.end(), c.begin(), c.end());
     kt.insert(kt.end(), k.begin(), k.end());
   }
-  if (!ct.empty()) c_ref_ = c_ref_ + from_triplets(n_, ct);
-  if (!kt.empty()) k_ref_ = k_ref_ + from_triplets(n_, kt);
+  if (!ct.empty()) c_ref_ = c_ref_ + sparse_from_triplets(n_, ct);
+  if (!kt.empty()) k_ref_ = k_ref_ + sparse_from_triplets(n_, kt);
   c_ref_.makeCompressed();
   k_ref_.makeCompressed();
   symmetric_ = is_symmetric(c_ref_) && is_symmetric(k_ref_);

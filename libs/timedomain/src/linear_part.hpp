@@ -2,7 +2,8 @@
 // The linear part of the marcher's equations and its factorised effective
 // matrices (DESIGN.md, "The time marcher").
 //
-// Elements are sorted into four kinds:
+// The elements' roles and the folded C and K come from the shared
+// LinearStructure (libs/structure, rub/structure/linear_structure.hpp):
 //  - folded: linear elements whose matrices do not depend on the speed (damping):
 //    their C and K join the model's, exactly, once and for all;
 //  - speed_linear: linear elements whose matrices change with omega (gyroscopics):
@@ -30,11 +31,12 @@
 #include "rub/elements/element.hpp"
 #include "rub/elements/sparse_jacobian.hpp"
 #include "rub/model/linear_model.hpp"
+#include "rub/structure/linear_structure.hpp"
 #include "scheme.hpp"
 
 namespace rub::detail {
 
-enum class SlotKind { folded, speed_linear, load, nonlinear };
+using SlotKind = ElementRole;
 
 // One element and everything the marcher keeps for it (scratch sized once).
 struct ElementSlot {
@@ -65,8 +67,8 @@ struct ElementSlot {
 
 class LinearPart {
  public:
-  // Classifies the elements (filling slots[i].kind, zmap) and folds the
-  // speed-independent linear ones.
+  // Classifies the elements (filling slots[i].kind, zmap, by the shared
+  // LinearStructure) and folds the speed-independent linear ones.
   // Models up to dense_limit DOFs keep dense copies of the constant matrices for
   // the products of every step.
   LinearPart(const LinearModel& model, std::vector<ElementSlot>& slots, Index dense_limit);
@@ -107,6 +109,7 @@ class LinearPart {
  private:
   const LinearModel& model_;
   Index n_ = 0;
+  LinearStructure structure_;
   std::vector<Index> b_dofs_;
   SparseMatrix c_const_, k_const_;  // folded elements (+ the model's K when constant)
   bool dense_ = false;              // small model: the constant matrices also dense

@@ -12,7 +12,8 @@
 // K(W) plus the linear elements' matrices; P_k is the AFT of the loads.
 // The derivatives with respect to W (for continuation) are exact given dK/dW,
 // dC/dW and dP/dW, which are taken by central differences of the assembled
-// matrices and load samples (no factorisation):
+// matrices (LinearStructure, libs/structure: the assembly both solvers share)
+// and of the load samples (no factorisation):
 //   dR_k = -Y_k^T D'_k X_k (Y_k = D_k^{-T} B),  dS_k = -S_k dR_k S_k,
 //   dqlin_k = Y_k^T (P'_k - D'_k z_k).
 
@@ -25,6 +26,7 @@
 #include "rub/elements/element.hpp"
 #include "rub/harmonic/aft.hpp"
 #include "rub/model/linear_model.hpp"
+#include "rub/structure/linear_structure.hpp"
 
 namespace rub {
 
@@ -37,12 +39,11 @@ struct HarmonicBlock {
 
 class LinearPart {
  public:
-  // model and elements must outlive the object. `linear` are the elements with
-  // traits().linear, `loads` those with traits().state_independent;
-  // `nonlinear_dofs` the sorted global rows of the non-linear elements.
-  LinearPart(const LinearModel& model, std::vector<const Element*> linear,
-             std::vector<const Element*> loads, std::vector<Index> nonlinear_dofs,
-             int harmonics, int samples, int nu);
+  // structure must outlive the object: its folded and speed_linear elements give
+  // C(W), K(W), its loads P; `nonlinear_dofs` are the sorted global rows of the
+  // non-linear elements.
+  LinearPart(const LinearStructure& structure, std::vector<Index> nonlinear_dofs, int harmonics,
+             int samples, int nu);
 
   // Computes every block at speed omega (and the W-derivatives when asked).
   // Nothing is recomputed when omega (and the derivative request) are unchanged.
@@ -60,9 +61,10 @@ class LinearPart {
   const Eigen::VectorXcd& load(int k) const { return loads_k_[static_cast<size_t>(k)]; }
 
   // Assembled real matrices at a speed: K(W) + linear stiffness, C(W).
-  SparseMatrix stiffness(double omega) const;
-  SparseMatrix damping(double omega) const;
+  SparseMatrix stiffness(double omega) const { return structure_.stiffness(omega); }
+  SparseMatrix damping(double omega) const { return structure_.damping(omega); }
   const LinearModel& model() const { return model_; }
+  const LinearStructure& structure() const { return structure_; }
 
   // Complex amplitudes P_k (k = 0..H, each of size n) of the loads at speed
   // omega by AFT of their samples. Returns false (message()) when a load fails.
@@ -70,8 +72,9 @@ class LinearPart {
 
  private:
 
+  const LinearStructure& structure_;
   const LinearModel& model_;
-  std::vector<const Element*> linear_, loads_;
+  std::vector<const Element*> loads_;
   std::vector<Index> nl_;
   std::vector<Index> load_rows_;  // union of the loads' dofs, sorted
   int h_, n_, nu_;

@@ -3,7 +3,9 @@
 // "Harmonic balance"; STYLE.md 6).
 //
 // HarmonicOptions holds every setting of the [harmonic] table with in-class
-// defaults; validate() throws an InputError naming the [harmonic] key. A
+// defaults; validate() throws an InputError naming the [harmonic] key. Choices
+// are enums here; their names in case files are the case loader's business
+// (libs/cases). A
 // single point is solved when from_omega == to_omega, a continuation over the
 // rotor speed otherwise. HarmonicSummary is what a run returns (and what
 // summary.json writes out).
@@ -12,6 +14,13 @@
 #include <vector>
 
 namespace rub {
+
+// The corrector's linear solver (a Ceres LinearSolverType).
+enum class CorrectorSolver { automatic, dense_qr, dense_normal_cholesky, sparse_normal_cholesky };
+// How the stability of each point is computed (stability.hpp).
+enum class StabilityMethod { hill, shooting, both, none };
+// Which 2n of Hill's eigenvalues are the Floquet exponents (stability.hpp).
+enum class HillSorting { imaginary, symmetric };
 
 struct HarmonicOptions {
   // Discretisation.
@@ -25,8 +34,8 @@ struct HarmonicOptions {
   double tolerance = 1e-9;           // converged when |r| <= tolerance * (|S q_lin| + |f_nl|)
   double absolute_tolerance = 0.0;   // ... or |r| <= absolute_tolerance (N)
   int max_iterations = 60;           // corrector iterations per point
-  std::string linear_solver = "auto";  // auto | dense_qr | dense_normal_cholesky |
-                                       // sparse_normal_cholesky (if Ceres has one)
+  // sparse_normal_cholesky only if Ceres has a sparse library, else automatic.
+  CorrectorSolver linear_solver = CorrectorSolver::automatic;
 
   // Continuation over the rotor speed (rad/s). Equal values: one point.
   double from_omega = 0.0;
@@ -42,8 +51,8 @@ struct HarmonicOptions {
                                     // at nine speeds over [from_omega, to_omega]
 
   // Stability of every point.
-  std::string stability = "hill";       // hill | shooting | both | none
-  std::string hill_sorting = "imaginary";  // imaginary | symmetric (eigenvector centroid)
+  StabilityMethod stability = StabilityMethod::hill;
+  HillSorting hill_sorting = HillSorting::imaginary;  // symmetric: eigenvector centroid
   int hill_max_size = 1200;             // Hill's method is skipped above n (2H + 1) unknowns
   int shooting_steps = 0;               // fixed steps per period for shooting; 0: 16 N
   double stability_tolerance = 1e-6;    // stable when every |multiplier| <= 1 + this

@@ -3,10 +3,10 @@
 // Jacobians, for M q'' + C(W) q' + K(W) q = sum of element forces at a constant
 // rotor speed W (theta = W t).
 //
-// The elements are sorted once: linear ones (traits().linear) are folded into C
-// and K; loads (traits().state_independent) into the right-hand side; every
-// other element is non-linear and its dofs() form the non-linear DOF set N
-// (m DOFs, sorted). The unknowns are the Fourier coefficients of those m DOFs,
+// The elements are sorted once, by the LinearStructure both solvers share
+// (libs/structure): linear ones (folded and speed_linear) go into C(W) and K(W);
+// loads into the right-hand side; every other element is non-linear and its
+// dofs() form the non-linear DOF set N (m DOFs, sorted). The unknowns are the Fourier coefficients of those m DOFs,
 // harmonic-major: x[c * m + j] for coefficient column c (a0, a1, b1, ...) of
 // non-linear DOF j, so x has m (2H + 1) entries. The residual per harmonic is
 //   r_k = S_k(W) (Q_k - qlin_k(W)) - F_k(x, W)          (condensation.hpp)
@@ -33,6 +33,7 @@
 #include "rub/harmonic/condensation.hpp"
 #include "rub/harmonic/options.hpp"
 #include "rub/model/linear_model.hpp"
+#include "rub/structure/linear_structure.hpp"
 
 namespace rub {
 
@@ -115,7 +116,9 @@ class HarmonicSystem {
   void assemble_jacobians(double w);
 
   const LinearModel& model_;
-  std::vector<const Element*> all_, linear_elems_, loads_, nonlinear_;
+  std::vector<const Element*> all_;
+  LinearStructure structure_;
+  std::vector<const Element*> nonlinear_;
   std::vector<Index> nl_;
   Index m_ = 0;
   int h_, n_, nu_;
