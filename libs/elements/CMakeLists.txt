@@ -1,5 +1,6 @@
+# rub::elements: the Element contract, every element type (one header and one
+# source each, named for the type), the registry and its declarations, speed schedules.
+file(GLOB _rub_elements_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 rub_add_library(elements
-  SOURCES src/factory.cpp src/schedule.cpp src/table_file.cpp src/textbook.cpp src/damping.cpp
-          src/gyroscopic.cpp src/loads.cpp src/centreline_snub.cpp src/casing_profile.cpp
-          src/annular_snub.cpp
+  SOURCES ${_rub_elements_sources}
   PUBLIC_DEPS rub::model)

@@ -1,4 +1,5 @@
-// make_element: every type from a table, every key read, errors naming the key.
+// The registry: make_element finds every type's declaration and builder, every
+// key read, errors naming the key.
 #include "rub/elements/factory.hpp"
 
 #include <doctest/doctest.h>
@@ -32,6 +33,16 @@ TEST_CASE("element_types lists every type make_element builds") {
   for (const char* t : {"annular_snub", "centreline_snub", "cubic_spring", "dashpot", "gap_spring",
                         "gyroscopic", "harmonic_force", "table_force", "unbalance"})
     CHECK(std::find(types.begin(), types.end(), t) != types.end());
+  CHECK(std::is_sorted(types.begin(), types.end()));
+  CHECK(std::adjacent_find(types.begin(), types.end()) == types.end());
+  REQUIRE(element_declarations().size() == types.size());
+  for (const auto& t : types) {
+    const ElementDeclaration* d = find_element_declaration(t);
+    REQUIRE(d != nullptr);
+    CHECK(d->type() == t);
+    CHECK((d->build != nullptr));
+  }
+  CHECK(find_element_declaration("wobbler") == nullptr);
   const LinearModel m = small_model();
   MapParams p("[element 7]");
   p.set("type", "wobbler");

@@ -14,6 +14,8 @@
 #include "rub/cases/point_file.hpp"
 #include "rub/cases/transient_job.hpp"
 #include "rub/cases/version.hpp"
+#include "rub/elements/element_reference.hpp"
+#include "rub/elements/factory.hpp"
 #include "rub/model/error.hpp"
 
 namespace po = boost::program_options;
@@ -62,6 +64,30 @@ std::string strip_comments(const std::string& text) {
   while (std::getline(in, line))
     if (line.rfind("#", 0) != 0) out += line + "\n";
   return out;
+}
+
+// --list-elements [TYPE] [--markdown]: the element reference from the declarations.
+// TYPE may also come as the positional argument (--list-elements annular_snub).
+int list_elements(const char* name, const po::variables_map& vm) {
+  std::string type = vm["list-elements"].as<std::string>();
+  if (type.empty() && vm.count("case")) type = vm["case"].as<std::string>();
+  try {
+    if (!vm.count("markdown")) {
+      std::cout << element_reference_text(type);
+    } else if (type.empty()) {
+      std::cout << element_reference_markdown();
+    } else if (type == "damping" || type == "[damping]") {
+      std::cout << table_markdown(damping_declaration());
+    } else if (const ElementDeclaration* d = find_element_declaration(type)) {
+      std::cout << table_markdown(d->table);
+    } else {
+      element_reference_text(type);  // throws the unknown-type error
+    }
+  } catch (const InputError& e) {
+    std::cerr << name << ": error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
 }
 
 int run(App app, const po::variables_map& vm, const std::vector<std::string>& sets) {
@@ -159,7 +185,11 @@ int run_cli(App app, int argc, const char* const* argv) {
      "remove a case key or an [[element]]: --unset speed.duration, --unset element.3 "
      "(repeatable, applied before the --set options)")
     ("output,o", po::value<std::string>(), "output folder (replaces [output] dir)")
-    ("quiet,q", "no progress and no messages on success");
+    ("quiet,q", "no progress and no messages on success")
+    ("list-elements", po::value<std::string>()->implicit_value(""),
+     "print every element type (and [damping]) with its keys, or only TYPE: "
+     "--list-elements [TYPE], no case file needed")
+    ("markdown", "with --list-elements: print the Markdown of data/examples/README.md");
   if (app == App::rubtm)
     options.add_options()
       ("seed", po::value<std::string>(), "start from a harmonic-balance point file (points/NNNN.toml) at t = 0")
@@ -188,6 +218,7 @@ int run_cli(App app, int argc, const char* const* argv) {
     std::cout << name << " " << version_string() << "\n";
     return 0;
   }
+  if (vm.count("list-elements")) return list_elements(name, vm);
   if (!vm.count("case")) {
     std::cerr << name << ": no case file given (see " << name << " --help)\n";
     return 2;

@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "element_support.hpp"
+#include "rub/elements/element_declaration.hpp"
 
 namespace rub {
 namespace {
@@ -242,6 +243,147 @@ void AnnularSnub::probe(const Step& step, ConstVec q, ConstVec, const History*,
 
 std::unique_ptr<Element> make_annular_snub(const AnnularSnubParams& p) {
   return std::make_unique<AnnularSnub>(p);
+}
+
+namespace {
+
+std::unique_ptr<Element> build(const DeclaredParams& p) {
+  AnnularSnubParams s;
+  const std::string rotor = p.node("rotor");
+  s.rotor_x = p.node_row("rotor", rotor, "x");
+  s.rotor_y = p.node_row("rotor", rotor, "y");
+  s.blades = static_cast<int>(p.integer("blades"));
+  s.stiffness = p.number("stiffness");
+  s.clearance = p.number("clearance");
+  s.friction = p.number("friction");
+  s.blade_angle = p.number("blade_angle");
+  if (p.has("radius")) {
+    s.radius = p.number("radius");
+    s.slip_velocity = p.number("slip_velocity");
+  }
+  if (p.has("profile") && p.has("profiles"))
+    throw p.error("profiles", "give either profile or profiles");
+  if (p.has("profile")) s.profiles.push_back(read_casing_profile(p.table("profile")));
+  if (p.has("profiles"))
+    for (const auto& t : p.tables("profiles")) s.profiles.push_back(read_casing_profile(t));
+  if (p.has("ring_nodes")) {
+    const auto nodes = p.nodes("ring_nodes");
+    if (nodes.size() < 3) throw p.error("ring_nodes", "a ring needs at least 3 nodes");
+    for (const auto& node : nodes) {
+      if (node == rotor) throw p.error("ring_nodes", "the rotor node cannot be a ring node");
+      s.ring_x.push_back(p.node_row("ring_nodes", node, "x"));
+      s.ring_y.push_back(p.node_row("ring_nodes", node, "y"));
+    }
+    if (p.has("ring_angles")) {
+      if (p.has("ring_start")) throw p.error("ring_start", "give either ring_angles or ring_start");
+      s.ring_angles = p.numbers("ring_angles");
+      if (s.ring_angles.size() != nodes.size())
+        throw p.error("ring_angles", "needs one angle per ring node");
+    } else {
+      const double start = p.number("ring_start");
+      for (size_t i = 0; i < nodes.size(); ++i)
+        s.ring_angles.push_back(start + kTwoPi * static_cast<double>(i) / nodes.size());
+    }
+  }
+  if (!s.ring_angles.empty()) {
+    std::vector<double> wrapped;
+    for (double a : s.ring_angles) {
+      if (!std::isfinite(a)) throw p.error("ring_angles", "must be finite");
+      wrapped.push_back(std::fmod(std::fmod(a, kTwoPi) + kTwoPi, kTwoPi));
+    }
+    std::sort(wrapped.begin(), wrapped.end());
+    for (size_t i = 0; i < wrapped.size(); ++i) {
+      const double next = i + 1 < wrapped.size() ? wrapped[i + 1] : wrapped[0] + kTwoPi;
+      if (!(next - wrapped[i] > 1e-9)) throw p.error("ring_angles", "two ring nodes share an angle");
+    }
+  }
+  s.where = p.where();
+  return make_annular_snub(s);
+}
+
+}  // namespace
+
+const ElementDeclaration& annular_snub_declaration() {
+  static const ElementDeclaration d{
+      .table = {.name = "annular_snub",
+                .summary = "N virtual rotating blades on a rotor node against a rigid profiled "
+                           "casing or a flexible ring (the paper's Enhanced Snubbing Model)",
+                .header = "annular_snub.hpp",
+                .keys = {{.name = "rotor",
+                          .kind = KeyKind::node,
+                          .constraint = "has x, y DOFs",
+                          .meaning = "the rotor centreline node"},
+                         {.name = "blades",
+                          .kind = KeyKind::integer,
+                          .range = decl::at_least(1),
+                          .meaning = "number of blades N, evenly spaced"},
+                         {.name = "stiffness",
+                          .kind = KeyKind::number,
+                          .unit = "N/m",
+                          .range = decl::positive(),
+                          .meaning = "radial contact stiffness k per blade"},
+                         {.name = "clearance",
+                          .kind = KeyKind::number,
+                          .unit = "m",
+                          .range = decl::non_negative(),
+                          .meaning = "nominal radial clearance c0"},
+                         {.name = "friction",
+                          .kind = KeyKind::number,
+                          .fallback = decl::value(0.0),
+                          .range = decl::non_negative(),
+                          .meaning = "Coulomb coefficient mu at the blade tips"},
+                         {.name = "blade_angle",
+                          .kind = KeyKind::number,
+                          .fallback = decl::value(0.0),
+                          .unit = "rad",
+                          .range = decl::finite(),
+                          .meaning = "angle of blade 1 relative to theta"},
+                         {.name = "radius",
+                          .kind = KeyKind::number,
+                          .fallback = decl::absent("none: friction sense sign(Omega)"),
+                          .unit = "m",
+                          .range = decl::positive(),
+                          .meaning = "tip radius: regularised Coulomb on Omega radius + whirl"},
+                         {.name = "slip_velocity",
+                          .kind = KeyKind::number,
+                          .fallback = decl::value(1e-3, "1e-3 (with radius)"),
+                          .unit = "m/s",
+                          .range = decl::positive(),
+                          .meaning = "regularisation velocity of the friction law (only with radius)"},
+                         {.name = "profile",
+                          .kind = KeyKind::table,
+                          .fallback = decl::absent("none: uniform clearance"),
+                          .meaning = "one casing profile { kind = ..., ... }",
+                          .items = &casing_profile_declaration()},
+                         {.name = "profiles",
+                          .kind = KeyKind::tables,
+                          .fallback = decl::absent("none"),
+                          .meaning = "several casing profiles, their reductions added",
+                          .items = &casing_profile_declaration()},
+                         {.name = "ring_nodes",
+                          .kind = KeyKind::nodes,
+                          .fallback = decl::absent("none: rigid casing"),
+                          .constraint = ">= 3 nodes with x, y DOFs, not the rotor",
+                          .meaning = "flexible casing ring: the nodes the blades rub"},
+                         {.name = "ring_angles",
+                          .kind = KeyKind::numbers,
+                          .fallback = decl::absent("evenly spaced from ring_start"),
+                          .unit = "rad",
+                          .range = decl::finite(),
+                          .constraint = "one per ring node, distinct",
+                          .meaning = "angle of each ring node"},
+                         {.name = "ring_start",
+                          .kind = KeyKind::number,
+                          .fallback = decl::value(0.0, "0 (with ring_nodes)"),
+                          .unit = "rad",
+                          .range = decl::finite(),
+                          .meaning = "angle of the first ring node when the nodes are evenly spaced"}},
+                .rules = {"give either profile or profiles",
+                          "give either ring_angles or ring_start (with ring_nodes)"},
+                .probes = "per blade j: blade<j>.force (N), blade<j>.incursion (m), "
+                          "blade<j>.contact (0/1)"},
+      .build = build};
+  return d;
 }
 
 }  // namespace rub

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "element_support.hpp"
+#include "rub/elements/element_declaration.hpp"
 
 namespace rub {
 namespace {
@@ -105,6 +106,132 @@ double CasingProfile::one(const CasingProfileParams& p, double phi, double t) {
       break;
   }
   return 0.0;
+}
+
+CasingProfileParams read_casing_profile(const DeclaredParams& p) {
+  CasingProfileParams s;
+  const std::string kind = p.string("kind");
+  parse_profile_kind(kind, &s.kind);  // the declared choices are the kinds
+  s.where = p.where();
+  if (s.kind == ProfileKind::offset) {
+    s.dx = p.number("dx");
+    s.dy = p.number("dy");
+    s.vx = p.number("vx");
+    s.vy = p.number("vy");
+    return s;
+  }
+  s.angle = p.number("angle");
+  s.angular_speed = p.number("angular_speed");
+  s.has_rate = p.has("rate");
+  if (s.has_rate) {
+    s.rate = p.number("rate");
+    s.start = p.number("start");
+  }
+  const std::string height_key = s.kind == ProfileKind::ovality ? "amplitude" : "height";
+  if (p.has(height_key)) s.height = p.number(height_key);
+  else if (!s.has_rate) throw p.error(height_key, "is required (or a rate)");
+  if (s.kind == ProfileKind::ovality) {
+    s.lobes = static_cast<int>(p.integer("lobes"));
+  } else {
+    s.width = p.number("width");
+    if (s.kind == ProfileKind::ramp) {
+      s.fall = p.number("fall");
+      if (s.width + s.fall > kTwoPi) throw p.error("fall", "width + fall must be <= 2 pi");
+    }
+  }
+  return s;
+}
+
+const TableDeclaration& casing_profile_declaration() {
+  static const TableDeclaration d{
+      .name = "casing profile",
+      .summary = "a prescribed reduction of the rigid casing's clearance, c(phi, t) = c0 - reduction",
+      .header = "casing_profile.hpp",
+      .keys = {{.name = "kind",
+                .kind = KeyKind::string,
+                .choices = {"high_spot", "ramp", "segment", "ovality", "offset"},
+                .meaning = "the profile's shape (casing_profile.hpp)"},
+               {.name = "angle",
+                .kind = KeyKind::number,
+                .fallback = decl::value(0.0),
+                .unit = "rad",
+                .range = decl::finite(),
+                .meaning = "centre (high_spot, segment, ovality) or start (ramp) of the profile"},
+               {.name = "width",
+                .kind = KeyKind::number,
+                .fallback = decl::absent("required for high_spot, ramp, segment"),
+                .unit = "rad",
+                .range = decl::between(0.0, kTwoPi, true, false, "in (0, 2 pi] rad"),
+                .meaning = "angular width (high_spot, ramp, segment)"},
+               {.name = "height",
+                .kind = KeyKind::number,
+                .fallback = decl::absent("required (or a rate): high_spot, ramp, segment"),
+                .unit = "m",
+                .range = decl::finite(),
+                .meaning = "peak reduction; with a rate, the cap of its growth"},
+               {.name = "amplitude",
+                .kind = KeyKind::number,
+                .fallback = decl::absent("required (or a rate): ovality"),
+                .unit = "m",
+                .range = decl::finite(),
+                .meaning = "ovality: reduction amplitude cos(lobes (phi - angle))"},
+               {.name = "fall",
+                .kind = KeyKind::number,
+                .fallback = decl::value(0.0),
+                .unit = "rad",
+                .range = decl::non_negative(),
+                .meaning = "ramp: angle over which it falls back to 0 (0: a step)"},
+               {.name = "lobes",
+                .kind = KeyKind::integer,
+                .fallback = decl::value(2L),
+                .range = decl::at_least(1),
+                .meaning = "ovality: number of lobes n"},
+               {.name = "angular_speed",
+                .kind = KeyKind::number,
+                .fallback = decl::value(0.0),
+                .unit = "rad/s",
+                .range = decl::finite(),
+                .meaning = "the profile turns: angle(t) = angle + angular_speed t"},
+               {.name = "rate",
+                .kind = KeyKind::number,
+                .fallback = decl::absent("none: constant height"),
+                .unit = "m/s",
+                .range = decl::finite(),
+                .meaning = "the height grows as rate (t - start) from 0, capped at height if given"},
+               {.name = "start",
+                .kind = KeyKind::number,
+                .fallback = decl::value(0.0, "0 (with rate)"),
+                .unit = "s",
+                .range = decl::finite(),
+                .meaning = "time the growth starts (only with rate)"},
+               {.name = "dx",
+                .kind = KeyKind::number,
+                .fallback = decl::value(0.0),
+                .unit = "m",
+                .range = decl::finite(),
+                .meaning = "offset: x displacement of the casing centre"},
+               {.name = "dy",
+                .kind = KeyKind::number,
+                .fallback = decl::value(0.0),
+                .unit = "m",
+                .range = decl::finite(),
+                .meaning = "offset: y displacement of the casing centre"},
+               {.name = "vx",
+                .kind = KeyKind::number,
+                .fallback = decl::value(0.0),
+                .unit = "m/s",
+                .range = decl::finite(),
+                .meaning = "offset: x velocity of the casing centre"},
+               {.name = "vy",
+                .kind = KeyKind::number,
+                .fallback = decl::value(0.0),
+                .unit = "m/s",
+                .range = decl::finite(),
+                .meaning = "offset: y velocity of the casing centre"}},
+      .rules = {"offset takes dx, dy, vx, vy only; the other kinds take angle, angular_speed, "
+                "rate, start and their own keys",
+                "width + fall <= 2 pi (ramp)"}};
+  return d;
 }
 
 }  // namespace rub

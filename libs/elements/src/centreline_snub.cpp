@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "element_support.hpp"
+#include "rub/elements/element_declaration.hpp"
 
 namespace rub {
 
@@ -124,6 +125,78 @@ void CentrelineSnub::probe(const Step& step, ConstVec q, ConstVec v, const Histo
 
 std::unique_ptr<Element> make_centreline_snub(const CentrelineSnubParams& p) {
   return std::make_unique<CentrelineSnub>(p);
+}
+
+namespace {
+
+std::unique_ptr<Element> build(const DeclaredParams& p) {
+  CentrelineSnubParams s;
+  const std::string rotor = p.node("rotor");
+  s.rotor_x = p.node_row("rotor", rotor, "x");
+  s.rotor_y = p.node_row("rotor", rotor, "y");
+  const std::string stator = p.node("stator");
+  if (stator != "ground") {
+    if (stator == rotor) throw p.error("stator", "must differ from the rotor node");
+    s.stator_x = p.node_row("stator", stator, "x");
+    s.stator_y = p.node_row("stator", stator, "y");
+  }
+  s.clearance = p.number("clearance");
+  s.stiffness = p.number("stiffness");
+  s.friction = p.number("friction");
+  if (p.has("radius")) {
+    s.radius = p.number("radius");
+    s.slip_velocity = p.number("slip_velocity");
+  }
+  s.where = p.where();
+  return make_centreline_snub(s);
+}
+
+}  // namespace
+
+const ElementDeclaration& centreline_snub_declaration() {
+  static const ElementDeclaration d{
+      .table = {.name = "centreline_snub",
+                .summary = "NASTRAN NLRGAP-like rotor/stator snub in the x-y plane (paper eqs 2-7)",
+                .header = "centreline_snub.hpp",
+                .keys = {{.name = "rotor",
+                          .kind = KeyKind::node,
+                          .constraint = "has x, y DOFs",
+                          .meaning = "the rotor centreline node"},
+                         {.name = "stator",
+                          .kind = KeyKind::node,
+                          .fallback = decl::value("ground"),
+                          .constraint = "\"ground\" or a node with x, y DOFs, not the rotor",
+                          .meaning = "what the rotor rubs against"},
+                         {.name = "clearance",
+                          .kind = KeyKind::number,
+                          .unit = "m",
+                          .range = decl::non_negative(),
+                          .meaning = "radial clearance c: contact when |x_r - x_s| > c"},
+                         {.name = "stiffness",
+                          .kind = KeyKind::number,
+                          .unit = "N/m",
+                          .range = decl::positive(),
+                          .meaning = "contact stiffness k"},
+                         {.name = "friction",
+                          .kind = KeyKind::number,
+                          .fallback = decl::value(0.0),
+                          .range = decl::non_negative(),
+                          .meaning = "Coulomb coefficient mu"},
+                         {.name = "radius",
+                          .kind = KeyKind::number,
+                          .fallback = decl::absent("none: friction sense sign(Omega)"),
+                          .unit = "m",
+                          .range = decl::positive(),
+                          .meaning = "rotor surface radius: regularised Coulomb on Omega radius + whirl"},
+                         {.name = "slip_velocity",
+                          .kind = KeyKind::number,
+                          .fallback = decl::value(1e-3, "1e-3 (with radius)"),
+                          .unit = "m/s",
+                          .range = decl::positive(),
+                          .meaning = "regularisation velocity of the friction law (only with radius)"}},
+                .probes = "normal_force (N), friction_force (N), incursion (m), contact (0/1)"},
+      .build = build};
+  return d;
 }
 
 }  // namespace rub

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "element_support.hpp"
+#include "rub/elements/element_declaration.hpp"
 
 namespace rub {
 
@@ -115,6 +116,76 @@ std::unique_ptr<LinearDamping> make_modal_damping(const ModalDampingParams& p,
   what += p.ratios.size() == 1 ? "ratio " + detail::format_number(p.ratios[0])
                                : std::to_string(p.ratios.size()) + " ratios";
   return std::make_unique<LinearDamping>(cs, what + ")");
+}
+
+namespace {
+
+const TableDeclaration& rayleigh_declaration() {
+  static const TableDeclaration d{
+      .name = "rayleigh",
+      .summary = "Rayleigh damping C = alpha M + beta K0",
+      .header = "damping.hpp",
+      .keys = {{.name = "alpha",
+                .kind = KeyKind::number,
+                .fallback = decl::value(0.0),
+                .unit = "1/s",
+                .range = decl::non_negative(),
+                .meaning = "mass-proportional coefficient"},
+               {.name = "beta",
+                .kind = KeyKind::number,
+                .fallback = decl::value(0.0),
+                .unit = "s",
+                .range = decl::non_negative(),
+                .meaning = "stiffness-proportional coefficient (K0: the stiffness at omega0)"}}};
+  return d;
+}
+
+}  // namespace
+
+const TableDeclaration& damping_declaration() {
+  static const TableDeclaration d{
+      .name = "[damping]",
+      .summary = "linear damping of the model, as elements f = -C v",
+      .header = "damping.hpp",
+      .keys = {{.name = "rayleigh",
+                .kind = KeyKind::table,
+                .fallback = decl::absent("none"),
+                .meaning = "{ alpha, beta }: C = alpha M + beta K0",
+                .items = &rayleigh_declaration()},
+               {.name = "modal",
+                .kind = KeyKind::number_or_numbers,
+                .fallback = decl::absent("none"),
+                .range = decl::non_negative(),
+                .constraint = "dense: models up to " + std::to_string(kModalDenseLimit) + " DOFs",
+                .meaning = "damping ratio of every mode, or ratios of the lowest modes in order"}},
+      .rules = {"rayleigh and modal may be given together (their C add)"}};
+  return d;
+}
+
+std::vector<std::unique_ptr<Element>> make_damping(const Params& damping_table,
+                                                   const LinearModel& model) {
+  const DeclaredParams damping(damping_table, damping_declaration(), &model);
+  std::vector<std::unique_ptr<Element>> out;
+  if (damping.has("rayleigh")) {
+    const DeclaredParams r = damping.table("rayleigh");
+    RayleighParams s;
+    s.alpha = r.number("alpha");
+    s.beta = r.number("beta");
+    s.where = damping.where();
+    out.push_back(make_rayleigh_damping(s, model));
+  }
+  if (damping.has("modal")) {
+    ModalDampingParams s;
+    s.ratios = damping.numbers("modal");
+    if (s.ratios.empty()) throw damping.error("modal", "needs at least one ratio");
+    if (model.size() > kModalDenseLimit)
+      throw damping.error("modal", "modal damping is dense and limited to " +
+                                       std::to_string(kModalDenseLimit) +
+                                       " DOFs; use rayleigh for this model");
+    s.where = damping.where();
+    out.push_back(make_modal_damping(s, model));
+  }
+  return out;
 }
 
 }  // namespace rub

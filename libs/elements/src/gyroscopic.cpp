@@ -1,6 +1,7 @@
 #include "rub/elements/gyroscopic.hpp"
 
 #include "element_support.hpp"
+#include "rub/elements/element_declaration.hpp"
 
 namespace rub {
 
@@ -46,6 +47,48 @@ bool Gyroscopic::linear_matrices(double omega, std::vector<Triplet>* damping,
 
 std::unique_ptr<Element> make_gyroscopic(const GyroscopicParams& p) {
   return std::make_unique<Gyroscopic>(p);
+}
+
+namespace {
+
+std::unique_ptr<Element> build(const DeclaredParams& p) {
+  GyroscopicParams s;
+  const std::string node = p.node("node");
+  s.dof_rx = p.node_row("node", node, "rx");
+  s.dof_ry = p.node_row("node", node, "ry");
+  const bool a = p.has("polar_inertia"), b = p.has("ip");
+  if (a == b) throw p.error(a ? "ip" : "polar_inertia", "give either polar_inertia or ip (kg m^2)");
+  s.polar_inertia = p.number(a ? "polar_inertia" : "ip");
+  s.where = p.where();
+  return make_gyroscopic(s);
+}
+
+}  // namespace
+
+const ElementDeclaration& gyroscopic_declaration() {
+  static const ElementDeclaration d{
+      .table = {.name = "gyroscopic",
+                .summary = "gyroscopic moments -Omega G v of a spinning disk on a rotor node",
+                .header = "gyroscopic.hpp",
+                .keys = {{.name = "node",
+                          .kind = KeyKind::node,
+                          .constraint = "has rx, ry DOFs",
+                          .meaning = "the rotor node carrying the disk"},
+                         {.name = "polar_inertia",
+                          .kind = KeyKind::number,
+                          .fallback = decl::absent("one of polar_inertia, ip"),
+                          .unit = "kg m^2",
+                          .range = decl::non_negative(),
+                          .meaning = "polar moment of inertia Ip of the disk"},
+                         {.name = "ip",
+                          .kind = KeyKind::number,
+                          .fallback = decl::absent("one of polar_inertia, ip"),
+                          .unit = "kg m^2",
+                          .range = decl::non_negative(),
+                          .meaning = "the same as polar_inertia"}},
+                .rules = {"give either polar_inertia or ip"}},
+      .build = build};
+  return d;
 }
 
 }  // namespace rub

@@ -58,4 +58,12 @@ class CasingProfile {
 // "high_spot" | "ramp" | "segment" | "ovality" | "offset"; false when unknown.
 bool parse_profile_kind(const std::string& name, ProfileKind* kind);
 
+struct TableDeclaration;
+class DeclaredParams;
+// The keys of one profile table (`profile = { kind = ..., ... }` or an entry of
+// `profiles = [...]`), for the elements that take casing profiles.
+const TableDeclaration& casing_profile_declaration();
+// Reads and checks one profile table declared by casing_profile_declaration().
+CasingProfileParams read_casing_profile(const DeclaredParams& p);
+
 }  // namespace rub

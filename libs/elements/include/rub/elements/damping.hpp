@@ -9,12 +9,16 @@
 // linear so solvers take C through linear_matrices() and fold it into their
 // matrices; evaluate() computes -C v for tests and for generic callers.
 // Modal damping is dense: models up to kModalDenseLimit DOFs.
+// The [damping] table of a case file (rayleigh = { alpha, beta } and/or
+// modal = ratio | [ratios]) is declared by damping_declaration() and read by
+// make_damping().
 
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "rub/elements/element.hpp"
+#include "rub/elements/params.hpp"
 #include "rub/model/linear_model.hpp"
 
 namespace rub {
@@ -61,5 +65,12 @@ std::unique_ptr<LinearDamping> make_rayleigh_damping(const RayleighParams& p,
                                                      const LinearModel& model);
 std::unique_ptr<LinearDamping> make_modal_damping(const ModalDampingParams& p,
                                                   const LinearModel& model);
+
+struct TableDeclaration;
+// The keys of the [damping] table.
+const TableDeclaration& damping_declaration();
+// The [damping] table: rayleigh = { alpha, beta } and/or modal = ratio | [ratios];
+// errors name the key.
+std::vector<std::unique_ptr<Element>> make_damping(const Params& damping, const LinearModel& model);
 
 }  // namespace rub

@@ -1,47 +1,41 @@
 #pragma once
-// Builds elements from case-file tables. Neither solver knows an element class
-// by name: cases calls these, solvers see only the Element contract.
+// The element registry: builds elements from case-file tables. Neither solver
+// knows an element class by name: cases calls these, solvers see only the
+// Element contract.
 //
-// [[element]] keys by type (SI units; a DOF is a label "node.x" or "q3"; a node
-// id is a string or an integer; [] marks an optional key and its default):
-//   cubic_spring     dof | dofs = [a, b]; k3                       (textbook.hpp)
-//   gap_spring       dof | dofs = [a, b]; gap; stiffness > 0       (contact when u > gap)
-//   dashpot          dof | dofs = [a, b]; c >= 0                   (linear)
-//   harmonic_force   dof; amplitude; [order = 1]; [phase = 0]
-//   table_force      dof; file (CSV t, force); [scale = 1]        (loads.hpp)
-//   unbalance        node (x, y); me >= 0 (kg m); [phase = 0]
-//   gyroscopic       node (rx, ry); polar_inertia | ip >= 0 (kg m^2)   (gyroscopic.hpp)
-//   centreline_snub  rotor (x, y); [stator = "ground" | node]; clearance >= 0;
-//                    stiffness > 0; [friction = 0]; [radius > 0: regularised Coulomb
-//                    on the sliding velocity, with slip_velocity = 1e-3 m/s]
-//   annular_snub     rotor (x, y); blades >= 1; stiffness > 0 (per blade);
-//                    clearance >= 0; [friction = 0]; [blade_angle = 0];
-//                    [radius, slip_velocity as above];
-//                    [profile = { kind = ..., ... } | profiles = [{...}, ...]]
-//                      kinds and keys in casing_profile.hpp;
-//                    [ring_nodes = [ids] (x, y each, >= 3) with ring_angles = [rad]
-//                      or ring_start = rad (evenly spaced); absent: rigid casing]
-// [damping] keys: rayleigh = { alpha >= 0, beta >= 0 }; modal = ratio | [ratios]
-// (damping.hpp). Speed schedules: schedule.hpp.
+// Each element type is declared once, in its own .cpp, by an
+// ElementDeclaration (element_declaration.hpp): its keys (kind, default, unit,
+// constraint, meaning) and its builder. The registry (factory.cpp) lists the
+// declarations, one line per type; make_element finds the type's declaration
+// and hands the table, seen through it, to the builder. The key tables of
+// data/examples/README.md and `rubtm --list-elements` are generated from the
+// same declarations (element_reference.hpp). The [damping] table is declared
+// the same way (damping.hpp: make_damping).
 
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "rub/elements/damping.hpp"
 #include "rub/elements/element.hpp"
+#include "rub/elements/element_declaration.hpp"
 #include "rub/elements/params.hpp"
 #include "rub/model/linear_model.hpp"
 
 namespace rub {
 
 // One [[element]] table: params.string("type") selects the element. Every
-// parameter is checked here; errors name the table's position and the key.
+// parameter is checked by the type's declaration and builder; errors name the
+// table's position and the key.
 std::unique_ptr<Element> make_element(const Params& params, const LinearModel& model);
 
-// The [damping] table: rayleigh = { alpha, beta } and/or modal = ratio | [ratios].
-std::vector<std::unique_ptr<Element>> make_damping(const Params& damping, const LinearModel& model);
-
-// The element types make_element knows, for messages and --help.
+// The element types make_element knows (sorted), for messages and --help.
 std::vector<std::string> element_types();
+
+// Every registered element declaration, sorted by type.
+const std::vector<const ElementDeclaration*>& element_declarations();
+// The declaration of `type`, or null.
+const ElementDeclaration* find_element_declaration(std::string_view type);
 
 }  // namespace rub

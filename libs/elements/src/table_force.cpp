@@ -1,46 +1,16 @@
-#include "rub/elements/loads.hpp"
+// The table force (table_force.hpp) and its declaration.
+
+#include "rub/elements/table_force.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "element_support.hpp"
+#include "rub/elements/element_declaration.hpp"
 #include "table_file.hpp"
 
 namespace rub {
 namespace {
-
-class Unbalance final : public Element {
- public:
-  explicit Unbalance(const UnbalanceParams& p)
-      : dofs_{p.dof_x, p.dof_y}, me_(p.me), phase_(p.phase),
-        description_(detail::describe_element(p.where, "unbalance")) {
-    detail::require_non_negative(p.where, "unbalance", "me", p.me);
-    detail::require_finite(p.where, "unbalance", "phase", p.phase);
-    RUB_DEMAND(p.dof_x >= 0 && p.dof_y >= 0 && p.dof_x != p.dof_y);
-  }
-  std::span<const Index> dofs() const override { return dofs_; }
-  Traits traits() const override {
-    Traits t;
-    t.state_independent = true;
-    return t;
-  }
-  std::string describe() const override { return description_; }
-  Status evaluate(const Step& step, ConstVec, ConstVec, const History*, Vec force, Mat* dfdq,
-                  Mat* dfdv, History*) const override {
-    const double a = step.to.theta + phase_;
-    const double w2 = step.to.omega * step.to.omega, wd = step.to.omega_dot;
-    const double c = std::cos(a), s = std::sin(a);
-    force[0] = me_ * (w2 * c + wd * s);
-    force[1] = me_ * (w2 * s - wd * c);
-    detail::zero_jacobians(dfdq, dfdv);
-    return detail::finite_or_retry(force);
-  }
-
- private:
-  std::array<Index, 2> dofs_;
-  double me_, phase_;
-  std::string description_;
-};
 
 class TableForce final : public Element {
  public:
@@ -88,11 +58,17 @@ class TableForce final : public Element {
   std::string description_;
 };
 
+std::unique_ptr<Element> build(const DeclaredParams& p) {
+  const Index dof = p.dof("dof");
+  TableForceParams s = read_force_table(p.path("file"));
+  s.dof = dof;
+  s.scale = p.number("scale");
+  s.where = p.where();
+  return make_table_force(s);
+}
+
 }  // namespace
 
-std::unique_ptr<Element> make_unbalance(const UnbalanceParams& p) {
-  return std::make_unique<Unbalance>(p);
-}
 std::unique_ptr<Element> make_table_force(const TableForceParams& p) {
   return std::make_unique<TableForce>(p);
 }
@@ -103,6 +79,25 @@ TableForceParams read_force_table(const std::filesystem::path& file) {
   p.t = std::move(table.x);
   p.force = std::move(table.y);
   return p;
+}
+
+const ElementDeclaration& table_force_declaration() {
+  static const ElementDeclaration d{
+      .table = {.name = "table_force",
+                .summary = "load force(t) on one DOF from a (t, force) table",
+                .header = "table_force.hpp",
+                .keys = {{.name = "dof", .kind = KeyKind::dof, .meaning = "the loaded DOF"},
+                         {.name = "file",
+                          .kind = KeyKind::path,
+                          .constraint = "CSV rows t, force; t increasing",
+                          .meaning = "the table: linear interpolation, held at the end values"},
+                         {.name = "scale",
+                          .kind = KeyKind::number,
+                          .fallback = decl::value(1.0),
+                          .range = decl::finite(),
+                          .meaning = "factor on the tabulated force"}}},
+      .build = build};
+  return d;
 }
 
 }  // namespace rub
