@@ -36,7 +36,13 @@ double StepController::propose(double t, double t_end, double* t_next) const {
     const double grid_next = t0_ + (grid_ + 1.0) * o_.dt_max;
     if (next >= grid_next - 1e-9 * h) next = grid_next;
   }
-  if (next >= t_end - 1e-9 * h) next = t_end;
+  if (next >= t_end - 1e-9 * h) {
+    next = t_end;
+  } else if (o_.adaptive && t_end - next < 0.25 * h) {
+    // A full step would leave a sliver before t_end, whose acceleration
+    // (x - qa) / (beta h^2) would be mostly round-off: two near-halves instead.
+    next = t + 0.5 * (t_end - t);
+  }
   *t_next = next;
   // A step that differs from the ladder's by round-off only (landing on a grid
   // point or t_end) uses the ladder's size, so that its factorisation is reused.
@@ -66,8 +72,10 @@ bool StepController::on_rejection(Limit why, double err) {
 
 void StepController::on_accept(double t_next, bool quiet) {
   if (!o_.adaptive) {
+    // t_end may differ from the grid point by round-off (a chunk end k * interval):
+    // it counts as the grid point, or the next step would be round-off long.
     const double grid_next = t0_ + (grid_ + 1.0) * o_.dt_max;
-    if (t_next == grid_next) {
+    if (std::abs(t_next - grid_next) <= 1e-9 * o_.dt_max) {
       grid_ += 1.0;
       level_ = 0;
     }
