@@ -69,13 +69,30 @@ CasingProfile::CasingProfile(std::vector<CasingProfileParams> profiles)
 
 double CasingProfile::reduction(double phi, double t) const {
   double sum = 0.0;
-  for (const auto& p : profiles_) sum += one(p, phi, t);
+  for (const auto& p : profiles_) sum += one(p, phi, t, nullptr);
   return sum;
 }
 
-double CasingProfile::one(const CasingProfileParams& p, double phi, double t) {
-  if (p.kind == ProfileKind::offset)
-    return -(p.dx + p.vx * t) * std::cos(phi) - (p.dy + p.vy * t) * std::sin(phi);
+double CasingProfile::reduction(double phi, double t, double* slope) const {
+  double sum = 0.0, dsum = 0.0;
+  for (const auto& p : profiles_) {
+    double d = 0.0;
+    sum += one(p, phi, t, &d);
+    dsum += d;
+  }
+  *slope = dsum;
+  return sum;
+}
+
+double CasingProfile::one(const CasingProfileParams& p, double phi, double t, double* slope) {
+  double unused = 0.0;
+  double& ds = slope ? *slope : unused;
+  ds = 0.0;
+  if (p.kind == ProfileKind::offset) {
+    const double ox = p.dx + p.vx * t, oy = p.dy + p.vy * t;
+    ds = ox * std::sin(phi) - oy * std::cos(phi);
+    return -ox * std::cos(phi) - oy * std::sin(phi);
+  }
   double h = p.height;
   if (p.has_rate) {
     const double grown = p.rate * std::max(0.0, t - p.start);
@@ -88,12 +105,19 @@ double CasingProfile::one(const CasingProfileParams& p, double phi, double t) {
       const double d = wrap_centred(phi - centre);
       if (std::abs(d) >= 0.5 * p.width) return 0.0;
       const double c = std::cos(kPi * d / p.width);
+      ds = -h * (kPi / p.width) * std::sin(2.0 * kPi * d / p.width);
       return h * c * c;
     }
     case ProfileKind::ramp: {
       const double d = wrap_positive(phi - centre);
-      if (d < p.width) return h * d / p.width;
-      if (d < p.width + p.fall) return h * (1.0 - (d - p.width) / p.fall);
+      if (d < p.width) {
+        ds = h / p.width;
+        return h * d / p.width;
+      }
+      if (d < p.width + p.fall) {
+        ds = -h / p.fall;
+        return h * (1.0 - (d - p.width) / p.fall);
+      }
       return 0.0;
     }
     case ProfileKind::segment: {
@@ -101,6 +125,7 @@ double CasingProfile::one(const CasingProfileParams& p, double phi, double t) {
       return std::abs(d) <= 0.5 * p.width ? h : 0.0;
     }
     case ProfileKind::ovality:
+      ds = -h * p.lobes * std::sin(p.lobes * (phi - centre));
       return h * std::cos(p.lobes * (phi - centre));
     case ProfileKind::offset:
       break;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "element_support.hpp"
+#include "rub/elements/contact_kernel.hpp"
 #include "rub/elements/element_declaration.hpp"
 
 namespace rub {
@@ -16,6 +17,7 @@ CentrelineSnub::CentrelineSnub(const CentrelineSnubParams& p)
       rho_(p.radius.value_or(0.0)),
       v_reg_(p.slip_velocity),
       regularised_(p.radius.has_value()),
+      friction_{regularised_ ? FrictionSense::sliding : FrictionSense::rotation, p.slip_velocity},
       description_(detail::describe_element(p.where, "centreline_snub")) {
   const std::string type = "centreline_snub";
   detail::require_non_negative(p.where, type, "clearance", p.clearance);
@@ -44,35 +46,30 @@ CentrelineSnub::Local CentrelineSnub::rotor_force(double omega, const Eigen::Vec
   f->setZero();
   if (dfdd) dfdd->setZero();
   if (dfdw) dfdw->setZero();
-  if (!(out.incursion > 0.0)) return out;
+  const PenaltyLoad load = penalty_load(k_, mu_, out.incursion);
+  if (!load.contact) return out;
   const Eigen::Vector2d n = d / r;
   const Eigen::Vector2d t(-n.y(), n.x());
-  const double ri = out.incursion;
-  double s = 0.0, ds = 0.0;  // friction sense and d s / d v_slip
-  if (regularised_) {
-    const double slip = omega * rho_ + w.dot(t);
-    s = std::tanh(slip / v_reg_);
-    ds = (1.0 - s * s) / v_reg_;
-  } else {
-    s = omega > 0.0 ? 1.0 : (omega < 0.0 ? -1.0 : 0.0);
-  }
-  out.normal = k_ * ri;
-  out.tangential = mu_ * out.normal * s;
+  const double slip = regularised_ ? omega * rho_ + w.dot(t) : 0.0;
+  const FrictionDirection dir = friction_direction(friction_, omega, slip, 0.0);
+  const double s = dir.t, ds = dir.dt_dvt;  // friction sense and d s / d v_slip
+  out.normal = load.load;
+  out.tangential = load.friction * s;
   *f = -out.normal * n - out.tangential * t;
   if (dfdd || dfdw) {
     Eigen::Matrix2d j;  // rotation by +90 degrees: t = J n
     j << 0.0, -1.0, 1.0, 0.0;
     const Eigen::Matrix2d p = (Eigen::Matrix2d::Identity() - n * n.transpose()) / r;  // dn/dd
     if (dfdd) {
-      // F = -k R_i (n + mu s t): product rule on R_i, n, t and (regularised) s.
-      *dfdd = -k_ * ((n + mu_ * s * t) * n.transpose() +
-                     ri * (Eigen::Matrix2d::Identity() + mu_ * s * j) * p);
+      // F = -P n - F_T s t: product rule on P(R_i), F_T(R_i), n, t and (regularised) s.
+      *dfdd = -((load.dload * n + load.dfriction * s * t) * n.transpose() +
+                (out.normal * Eigen::Matrix2d::Identity() + load.friction * s * j) * p);
       if (regularised_) {
         const Eigen::RowVector2d dslip_dd = w.transpose() * j * p;
-        *dfdd -= k_ * ri * mu_ * ds * t * dslip_dd;
+        *dfdd -= load.friction * ds * t * dslip_dd;
       }
     }
-    if (dfdw && regularised_) *dfdw = -k_ * ri * mu_ * ds * t * t.transpose();
+    if (dfdw && regularised_) *dfdw = -load.friction * ds * t * t.transpose();
   }
   return out;
 }

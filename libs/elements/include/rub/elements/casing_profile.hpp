@@ -48,10 +48,13 @@ class CasingProfile {
   explicit CasingProfile(std::vector<CasingProfileParams> profiles);
   // Sum of the reductions at angle phi (rad, any value) and time t.
   double reduction(double phi, double t) const;
+  // The same, and its slope d reduction / d phi in *slope (exact on each piece;
+  // at a kink, a segment edge or a ramp's step, the slope of the piece phi is in).
+  double reduction(double phi, double t, double* slope) const;
   bool empty() const { return profiles_.empty(); }
 
  private:
-  static double one(const CasingProfileParams& p, double phi, double t);
+  static double one(const CasingProfileParams& p, double phi, double t, double* slope);
   std::vector<CasingProfileParams> profiles_;
 };
 

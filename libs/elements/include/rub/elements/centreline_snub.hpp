@@ -8,7 +8,8 @@
 //   F_N = k R_i (eq 4),  F_T = mu F_N s (eq 5)
 //   force on the rotor  F = -F_N n - F_T t   (eqs 6-7),  on the stator -F.
 // s is the friction sense: the tangential force on the rotor opposes the
-// sliding velocity of the rotor surface relative to the stator.
+// sliding velocity of the rotor surface relative to the stator. The normal law
+// and s come from the shared contact kernel (contact_kernel.hpp).
 //   default (no radius): s = sign(Omega), fixed by the rotation as in NLRGAP;
 //   with `radius` rho:   s = tanh(v_slip / v_reg), the regularised Coulomb law on
 //                        v_slip = Omega rho + (v_r - v_s) . t (surface speed plus
@@ -22,6 +23,7 @@
 #include <optional>
 #include <string>
 
+#include "rub/elements/contact_kernel.hpp"
 #include "rub/elements/element.hpp"
 
 namespace rub {
@@ -62,6 +64,7 @@ class CentrelineSnub final : public Element {
   size_t n_;
   double c_, k_, mu_, rho_, v_reg_;
   bool regularised_;
+  FrictionParams friction_;
   std::string description_;
 };
 
