@@ -36,7 +36,7 @@ Eigen::VectorXd probes(const Element& e, const Step& s, const Eigen::VectorXd& q
 double closest_to_kink(const AnnularSnub& e, const Step& s, const Eigen::VectorXd& q) {
   const Eigen::VectorXd p = probes(e, s, q, q);
   double m = 1e300;
-  for (int j = 0; j < e.blades(); ++j) m = std::min(m, std::abs(p[3 * j + 1]));
+  for (int j = 0; j < e.blades(); ++j) m = std::min(m, std::abs(p[4 * j + 1]));
   return m / kC;
 }
 
@@ -79,14 +79,16 @@ TEST_CASE("annular snub, rigid casing: per-blade law against the closed form") {
   CHECK(f[1] < 0.0);
   // Probes: blade forces, incursions, contact flags.
   const Eigen::VectorXd p = probes(e, s, q, v);
-  REQUIRE(p.size() == 3 * n);
-  CHECK(e.probe_names()[3] == "blade2.force");
+  REQUIRE(p.size() == 4 * n);
+  CHECK(e.probe_names()[4] == "blade2.force");
+  CHECK(e.probe_names()[3] == "blade1.friction");
   int flagged = 0;
   for (int j = 0; j < n; ++j) {
     const double phi = theta + 0.1 + 2 * kPi * j / n;
-    CHECK(p[3 * j + 1] == doctest::Approx(delta * std::cos(phi) - kC).epsilon(1e-12));
-    CHECK(p[3 * j] == doctest::Approx(std::max(0.0, kK * p[3 * j + 1])));
-    flagged += p[3 * j + 2] == 1.0;
+    CHECK(p[4 * j + 1] == doctest::Approx(delta * std::cos(phi) - kC).epsilon(1e-12));
+    CHECK(p[4 * j] == doctest::Approx(std::max(0.0, kK * p[4 * j + 1])));
+    CHECK(p[4 * j + 3] == doctest::Approx(kMu * p[4 * j]));
+    flagged += p[4 * j + 2] == 1.0;
   }
   CHECK(flagged == contacts);
   // Open inside the clearance in every direction.
@@ -144,9 +146,10 @@ TEST_CASE("annular snub, flexible ring: the pair lookup matches a search, weight
   std::uniform_real_distribution<double> any(-20.0, 20.0);
   for (int trial = 0; trial < 2000; ++trial) {
     const double phi = any(rng);
-    Index a, b;
-    double wa, wb;
-    REQUIRE(e.ring_weights(phi, &a, &b, &wa, &wb));
+    const RingWeights rw = e.ring().weights(phi);
+    const Index a = rw.a, b = rw.b;
+    const double wa = rw.wa, wb = rw.wb;
+    CHECK(rw.dw == doctest::Approx(1.0 / std::fmod(sorted[size_t(b)] - sorted[size_t(a)] + 4 * kPi, 2 * kPi)));
     // Brute force: the node at or before phi (cyclically) and the next one.
     const double p = std::fmod(std::fmod(phi, 2 * kPi) + 2 * kPi, 2 * kPi);
     double best = 1e9;
@@ -180,9 +183,10 @@ TEST_CASE("annular snub, flexible ring: casing forces are the transpose of the i
     for (Index i = 0; i < 14; ++i) q[i] = 2e-5 * unit(rng), v[i] = 0.01 * unit(rng);
     q.head(2) += 1.5 * kC * er(theta);  // the single blade in contact
     const Eigen::VectorXd f = force_of(e, s, q, v);
-    Index a, b;
-    double wa, wb;
-    e.ring_weights(theta, &a, &b, &wa, &wb);
+    // The exact geometry: the casing is interpolated at the contact angle phi_c.
+    const RingWeights rw = e.ring().weights(e.report(s, q, v, nullptr, 0).kinematics.angle);
+    const Index a = rw.a, b = rw.b;
+    const double wa = rw.wa, wb = rw.wb;
     // Interpolation P: u_casing = P u_ring; casing forces must be -P^T F_rotor.
     Eigen::MatrixXd pmat = Eigen::MatrixXd::Zero(2, 12);
     pmat.block<2, 2>(0, 2 * a) += wa * Eigen::Matrix2d::Identity();
@@ -193,9 +197,11 @@ TEST_CASE("annular snub, flexible ring: casing forces are the transpose of the i
     CHECK((f.head(2) + f.segment(2, 12).reshaped(2, 6).rowwise().sum()).norm() <=
           1e-12 * f.head(2).norm());
     // Virtual work of the normal force: f . dq = -F_N d(incursion) for any dq
-    // (friction-free copy of the element).
+    // (friction-free copy of the element, in the projection: with the exact
+    // geometry the ring's slope along the casing adds a part of order u / R).
     AnnularSnubParams frictionless = prm;
     frictionless.friction = 0.0;
+    frictionless.radius.reset();
     AnnularSnub e0(frictionless);
     Eigen::VectorXd dq(14);
     for (Index i = 0; i < 14; ++i) dq[i] = unit(rng);
@@ -289,9 +295,9 @@ TEST_CASE("annular snub: a static load deflects a ring model by what its stiffne
     }
     // Prediction: series springs, blade k and casing compliance g = b^T K_cc^-1 b,
     // b = P^T e_r the radial interpolation vector.
-    Index a, b;
-    double wa, wb;
-    REQUIRE(snub.ring_weights(phi, &a, &b, &wa, &wb));
+    const RingWeights rw = snub.ring().weights(phi);
+    const Index a = rw.a, b = rw.b;
+    const double wa = rw.wa, wb = rw.wb;
     Eigen::VectorXd bv = Eigen::VectorXd::Zero(m);
     bv.segment<2>(2 * a) += wa * er(phi);
     bv.segment<2>(2 * b) += wb * er(phi);
@@ -322,7 +328,7 @@ TEST_CASE("annular snub from a table: profiles, ring and parameter errors") {
                         .set("rate", 1e-4).set("start", 0.5));
   auto e = make_element(p, model);
   CHECK(e->dofs().size() == 2);
-  CHECK(e->probe_names().size() == 36);
+  CHECK(e->probe_names().size() == 48);
   CHECK(p.unasked().empty());
 
   auto expect_error = [&](MapParams q, const std::string& what) {

@@ -11,6 +11,8 @@
 #include "rub/elements/gyroscopic.hpp"
 #include "rub/elements/loads.hpp"
 #include "rub/elements/textbook.hpp"
+#include "rub/elements/tip_contact.hpp"
+#include "tip_contact_fixture.hpp"
 
 using namespace rub;
 using namespace rub::testing;
@@ -82,6 +84,33 @@ TEST_CASE("annular_snub evaluate() does not allocate (rigid with profiles, and f
   for (int i = 0; i < 1000; ++i) {
     s.to.theta = 0.013 * i;
     flexible.evaluate_sparse(s, qf, vf, nullptr, f, &tq, &tv, nullptr);
+  }
+  CHECK(allocations() - before == 0);
+  CHECK(!tq.empty());
+}
+
+TEST_CASE("tip_contact evaluate(), evaluate_sparse(), probes and contact states do not allocate") {
+  StageSpec spec;  // 3 blades x 3 points, 2 tip nodes each, lean, hade, a 6-node ring
+  const TipContact e(stage_params(spec));
+  std::mt19937 rng(9);
+  const StageState st = random_state(e, spec, rng, 3.0);
+  Eigen::VectorXd f(st.q.size());
+  e.evaluate(step_at(0, 0.0, 0.3), st.q, st.v, nullptr, f, nullptr, nullptr, nullptr);
+  REQUIRE(f.norm() > 0.0);  // the contact path is exercised
+  CHECK(allocations_of(e, 1000, 0.0, st.q) == 0);
+  std::vector<Triplet> tq, tv;
+  tq.reserve(static_cast<size_t>(e.max_jacobian_entries()));
+  tv.reserve(static_cast<size_t>(e.max_jacobian_entries()));
+  Eigen::VectorXd p(static_cast<Index>(e.probe_names().size()));
+  std::vector<unsigned char> in(static_cast<size_t>(e.contact_points()));
+  Step s = step_at(0.0, 0.0, 0.3);
+  const long before = allocations();
+  for (int i = 0; i < 1000; ++i) {
+    s.to.theta = 0.013 * i;
+    e.evaluate_sparse(s, st.q, st.v, nullptr, f, &tq, &tv, nullptr);
+    e.probe(s, st.q, st.v, nullptr, p);
+    e.contact_states(s, st.q, st.v, nullptr, in);
+    e.step_hint(s, st.q, st.v, nullptr);
   }
   CHECK(allocations() - before == 0);
   CHECK(!tq.empty());

@@ -2,34 +2,33 @@
 // Distributed annular snub (the paper's "Enhanced Snubbing Model", Fig 2): a
 // rotor centreline node and N virtual rotating blades, each a radial spring of
 // stiffness k, against a casing that is either rigid with a prescribed clearance
-// profile or a flexible ring of casing nodes of the model.
+// profile or a flexible ring of casing nodes of the model. It is built on the
+// blade-tip contact element (tip_contact.hpp) as a stage of N blades with one
+// contact point each and rigid virtual blades.
 //
-// Blade j (j = 1..N) sits at phi_j = theta + blade_angle + 2 pi (j - 1) / N, with
-// e_r = (cos phi, sin phi) and e_t = (-sin phi, cos phi) (direction of rotation).
-// Its radial incursion is
-//   d_j = (u_rotor - u_casing(phi_j)) . e_r - c(phi_j, t),   c = clearance - profile reductions
-// (casing_profile.hpp) and, when d_j > 0, the force on the rotor is
-//   F_j = -k d_j e_r - mu k d_j s e_t
-// (eqs 2-7 applied per blade: friction on the blade tip opposes its motion
-// relative to the casing). s = sign(Omega) by default (the tip slides with the
-// rotation); with `radius` rho, s = tanh(v_slip / v_reg) with
-// v_slip = Omega rho + (v_rotor - v_casing) . e_t.
+// Blade j (j = 1..N) sits at phi_j = theta + blade_angle + 2 pi (j - 1) / N.
+// Without `radius` the incursion is the projection
+//   d_j = (u_rotor - u_casing(phi_j)) . e_r(phi_j) - c(phi_j, t),   c = clearance - profile reductions
+// (casing_profile.hpp), the R -> infinity limit of the exact tip geometry, and
+// friction has the fixed sense of the rotation: when d_j > 0 the force on the rotor is
+//   F_j = -k d_j e_r - mu k d_j sign(Omega) e_t.
+// With `radius` R the tip sits at R e_r(phi_j) + u_rotor and the exact geometry
+// of tip_contact.hpp applies (rho = |tip - casing centre|, the contact angle
+// phi_c, the normal e_r(phi_c)), with regularised Coulomb friction on the sliding
+// velocity Omega R + whirl (s = tanh(v_slip / v_reg), v_reg = slip_velocity).
+// Against the projection this changes the incursion by about u_t^2 / (2 R) (u_t
+// the rotor displacement across the blade) and turns the normal by u_t / R.
 //
-// Flexible ring: M casing nodes (x, y DOFs) at angles alpha_i. The casing
-// displacement at a blade is the linear interpolation between the nearest pair
-// of nodes bracketing phi_j, u_casing = (1 - w) u_a + w u_b, w = (phi - alpha_a) /
-// (alpha_b - alpha_a) (cyclic); the casing receives -F_j with the same weights
-// (the transpose of the interpolation, so the coupling conserves virtual work).
-// The pair is found by index arithmetic on a bucket table built at construction
-// (O(1) per blade), so the cost of evaluate() grows with the number of blades in
-// contact, not with the ring size (besides zeroing the outputs).
+// Flexible ring: M casing nodes (x, y DOFs) at angles alpha_i; the casing
+// displacement at a blade is the linear interpolation between the nearest pair of
+// nodes (casing_ring.hpp) and the casing receives the reaction with the same
+// weights. The cost of evaluate() grows with the blades in contact, not with the
+// ring size (besides zeroing dense outputs; evaluate_sparse() avoids that).
 //
 // dofs(): rotor x, rotor y, then ring node 1 x, y, node 2 x, y, ... in the order given.
 // Probes per blade j: "blade<j>.force" (normal contact force, N, >= 0),
-// "blade<j>.incursion" (d_j, m; negative: open), "blade<j>.contact" (0/1).
-// evaluate() does not allocate. With a large ring, evaluate_sparse() (the
-// SparseJacobian capability) returns the Jacobians as triplets and avoids zeroing
-// the dense (2 + 2M)^2 outputs.
+// "blade<j>.incursion" (d_j, m; negative: open), "blade<j>.contact" (0/1),
+// "blade<j>.friction" (friction force, N). evaluate() does not allocate.
 
 #include <memory>
 #include <optional>
@@ -38,7 +37,7 @@
 
 #include "rub/elements/casing_profile.hpp"
 #include "rub/elements/element.hpp"
-#include "rub/elements/sparse_jacobian.hpp"
+#include "rub/elements/tip_contact.hpp"
 
 namespace rub {
 
@@ -58,58 +57,16 @@ struct AnnularSnubParams {
   std::string where{};
 };
 
-class AnnularSnub final : public Element, public SparseJacobian {
+// The annular snub as a tip-contact stage: one unnamed point per blade at the
+// blade angle, rigid virtual blades, the penalty law (k, mu), the fixed friction
+// sense without a radius and the sliding law with one.
+TipContactParams tip_contact_params(const AnnularSnubParams& p);
+
+class AnnularSnub final : public TipContact {
  public:
   // Throws InputError naming the key on invalid parameters.
   explicit AnnularSnub(const AnnularSnubParams& p);
-
-  std::span<const Index> dofs() const override { return dofs_; }
-  Traits traits() const override;
-  Status evaluate(const Step& step, ConstVec q, ConstVec v, const History* committed, Vec force,
-                  Mat* dfdq, Mat* dfdv, History* trial) const override;
-  Index max_jacobian_entries() const override { return 36 * static_cast<Index>(blades()); }
-  Status evaluate_sparse(const Step& step, ConstVec q, ConstVec v, const History* committed,
-                         Vec force, std::vector<Triplet>* dfdq, std::vector<Triplet>* dfdv,
-                         History* trial) const override;
-  std::vector<std::string> probe_names() const override;
-  void probe(const Step& step, ConstVec q, ConstVec v, const History* committed,
-             Vec values) const override;
-  std::string describe() const override { return description_; }
-
-  int blades() const { return static_cast<int>(blade_cos_.size()); }
-  Index ring_size() const { return static_cast<Index>(ring_angle_.size()); }
-  // The interpolation of the ring at angle phi: local node positions (0-based,
-  // in the given order) a, b and weights (1 - w, w). Rigid casing: returns false.
-  bool ring_weights(double phi, Index* a, Index* b, double* wa, double* wb) const;
-
- private:
-  struct Blade {
-    double phi, cr, sr;  // angle and its cosine and sine
-    Index a, b;          // ring node positions (-1: rigid)
-    double wa, wb;
-    double incursion;
-  };
-  // The force and the Jacobian contributions, each added through `add(which, row,
-  // col, value)` (which: 0 dfdq, 1 dfdv); want_q / want_v say which are wanted.
-  template <class Add>
-  Status accumulate(const Step& step, ConstVec q, ConstVec v, Vec force, bool want_q,
-                    bool want_v, Add&& add) const;
-  // ct, st: cosine and sine of step.to.theta.
-  Blade blade(const Step& step, double ct, double st, int j, ConstVec q) const;
-
-  std::vector<Index> dofs_;
-  double k_, c0_, mu_, rho_, v_reg_;
-  bool regularised_;
-  std::vector<double> blade_cos_, blade_sin_, blade_offset_;  // of blade_angle + 2 pi j / N
-  CasingProfile profile_;
-  // Ring: sorted angles (relative to the first sorted, in [0, 2 pi)), their
-  // original positions, and the bucket table for the O(1) pair lookup.
-  std::vector<double> ring_angle_;
-  std::vector<Index> ring_order_;
-  double ring_origin_ = 0.0;
-  std::vector<Index> bucket_;
-  double bucket_width_ = 1.0;
-  std::string description_;
+  Index ring_size() const { return ring().size(); }
 };
 
 std::unique_ptr<Element> make_annular_snub(const AnnularSnubParams& p);
