@@ -89,7 +89,8 @@ Trace march(const LinearModel& model, const AnnularSnub& snub,
   m.set_state(0.0, q0, v0);
   Trace h;
   const auto d = snub.dofs();
-  Eigen::VectorXd ql(static_cast<Index>(d.size())), vl = ql, probes(3 * snub.blades());
+  Eigen::VectorXd ql(static_cast<Index>(d.size())), vl = ql;
+  std::vector<unsigned char> in_contact(static_cast<size_t>(snub.contact_points()));
   h.summary = m.advance_to(duration, [&](const MarchPoint& from, const MarchPoint& to) {
     h.t.push_back(to.instant.t);
     h.q.push_back(*to.q);
@@ -98,9 +99,9 @@ Trace march(const LinearModel& model, const AnnularSnub& snub,
       ql[static_cast<Index>(i)] = (*to.q)[d[i]];
       vl[static_cast<Index>(i)] = (*to.v)[d[i]];
     }
-    snub.probe(Step{from.instant, to.instant}, ql, vl, nullptr, probes);
+    snub.contact_states(Step{from.instant, to.instant}, ql, vl, nullptr, in_contact);
     long n = 0;
-    for (int j = 0; j < snub.blades(); ++j) n += probes[3 * j + 2] != 0.0;
+    for (unsigned char c : in_contact) n += c;
     h.steps_in_contact += n > 0;
     h.blade_contacts += n;
   });

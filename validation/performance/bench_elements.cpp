@@ -77,10 +77,10 @@ int main() {
         Step s;
         s.to = {0.0, 0.0, 300.0, 0.0};
         // Count the contacts at theta = 0 (the segment is centred on blade 1).
-        Eigen::VectorXd pr(3 * blades);
-        e.probe(s, q, v, nullptr, pr);
+        std::vector<unsigned char> in(static_cast<size_t>(e.contact_points()));
+        e.contact_states(s, q, v, nullptr, in);
         int contacts = 0;
-        for (int j = 0; j < blades; ++j) contacts += pr[3 * j + 2] > 0.5;
+        for (unsigned char c : in) contacts += c;
         // Small angle changes keep the same contacts while defeating any caching.
         const double jiggle = 1e-3 * 2 * kPi / blades;
         const double t_jac = ns_per_call([&](long i) {
