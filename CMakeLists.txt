@@ -12,6 +12,7 @@ endif()
 
 option(RUB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RUB_BUILD_TESTS "Build the unit tests and validation suites" ON)
+option(RUB_FUZZ "Build the fuzz/ harnesses with libFuzzer, ASan and UBSan (clang)" OFF)
 
 include(GNUInstallDirs)
 include(cmake/RubHelpers.cmake)
@@ -27,6 +28,11 @@ pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 
 if(RUB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(RUB_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -45,6 +51,9 @@ if(RUB_BUILD_TESTS)
   find_package(doctest REQUIRED)
   add_subdirectory(tests)
   add_subdirectory(validation)
+endif()
+if(RUB_BUILD_TESTS OR RUB_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # --- Install and export: find_package(rub) gives rub::model, rub::elements, ... --

@@ -1,7 +1,7 @@
 # libs/cases: the case loader, point files, spectra, the transient job, and the
 # bad-input corpus run through the rubtm executable.
 set(_examples "${PROJECT_SOURCE_DIR}/data/examples")
-foreach(t test_case_loader test_point_file test_fft)
+foreach(t test_case_loader test_point_file test_fft test_output_folder)
   rub_add_test(${t} SOURCES ${t}.cpp LIBS rub::cases)
   target_compile_definitions(${t} PRIVATE RUB_EXAMPLES_DIR="${_examples}")
 endforeach()
@@ -23,3 +23,14 @@ rub_add_test(test_cli SOURCES test_cli.cpp LIBS rub::cases)
 target_compile_definitions(test_cli PRIVATE RUB_RUBTM="$<TARGET_FILE:rubtm>" RUB_RUBHB="$<TARGET_FILE:rubhb>"
                                             RUB_EXAMPLES_DIR="${_examples}")
 add_dependencies(test_cli rubtm rubhb)
+
+# Faults: a NaN element, SIGINT/SIGTERM/SIGKILL at random moments and restarts, a
+# second run into a busy folder (spawns rubtm and rubhb).
+rub_add_test(test_faults SOURCES test_faults.cpp LIBS rub::cases TIMEOUT 600)
+target_compile_definitions(test_faults PRIVATE RUB_RUBTM="$<TARGET_FILE:rubtm>" RUB_RUBHB="$<TARGET_FILE:rubhb>"
+                                               RUB_EXAMPLES_DIR="${_examples}")
+add_dependencies(test_faults rubtm rubhb)
+# The issue's count: SIGINT and SIGTERM at 20 moments each, SIGKILL at 10 (about 30 s).
+add_test(NAME test_faults_long COMMAND test_faults)
+set_tests_properties(test_faults_long PROPERTIES LABELS "unit;long" ENVIRONMENT RUB_FAULT_MOMENTS=20
+                                                 TIMEOUT 900)

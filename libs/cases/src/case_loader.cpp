@@ -7,8 +7,10 @@
 #include "model_section.hpp"
 #include "overrides.hpp"
 #include "rub/cases/case.hpp"
+#include "rub/cases/output_folder.hpp"
 #include "rub/cases/version.hpp"
 #include "rub/elements/factory.hpp"
+#include "rub/model/input_file.hpp"
 #include "settings.hpp"
 #include "toml_params.hpp"
 #include "toml_writer.hpp"
@@ -217,6 +219,7 @@ Case load_case(const std::filesystem::path& file, const LoadOptions& options) {
   std::ifstream in(file, std::ios::binary);
   if (!in || std::filesystem::is_directory(file))
     throw InputError(file.string() + ": cannot open the case file");
+  check_input_file(file, kMaxCaseFileBytes, "case file");
   std::ostringstream s;
   s << in.rdbuf();
   return load_case_text(s.str(), file, options);
@@ -225,10 +228,7 @@ Case load_case(const std::filesystem::path& file, const LoadOptions& options) {
 std::filesystem::path write_resolved_case(const Case& c, const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
   const std::filesystem::path p = dir / "case.toml";
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out << c.resolved;
-  out.flush();
-  if (!out) throw InputError(p.string() + ": cannot write the resolved case");
+  write_file_atomically(p, c.resolved);
   return p;
 }
 

@@ -7,6 +7,7 @@
 #include <csignal>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "rub/cases/case.hpp"
@@ -90,8 +91,32 @@ int list_elements(const char* name, const po::variables_map& vm) {
   return 0;
 }
 
+// SIGINT and SIGTERM set g_stop from the start of a run (before the case is
+// loaded), so that a signal at any moment ends the run cleanly.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop.store(false);
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
 int run(App app, const po::variables_map& vm, const std::vector<std::string>& sets) {
   const char* name = name_of(app);
+  std::optional<StopSignals> signals;  // rubtm only: rubhb keeps the default (it cannot stop yet)
+  if (app == App::rubtm) signals.emplace();
   LoadOptions load;
   load.overrides = sets;
   if (vm.count("unset")) load.removals = vm["unset"].as<std::vector<std::string>>();
@@ -147,17 +172,8 @@ int run(App app, const po::variables_map& vm, const std::vector<std::string>& se
                        ": the resolved case differs from the one this run was started with "
                        "(restart with the same case file and --set and --unset options)");
   }
-  g_stop.store(false);
   job.stop = &g_stop;
-  struct sigaction sa {};
-  sa.sa_handler = on_stop_signal;
-  sigemptyset(&sa.sa_mask);
-  struct sigaction old_int {}, old_term {};
-  sigaction(SIGINT, &sa, &old_int);
-  sigaction(SIGTERM, &sa, &old_term);
   const TransientJobResult result = run_transient_job(c, job);
-  sigaction(SIGINT, &old_int, nullptr);
-  sigaction(SIGTERM, &old_term, nullptr);
   if (!job.quiet || result.exit_code != 0) {
     std::ostream& out = result.exit_code == 0 ? std::cout : std::cerr;
     out << name << ": " << result.summary.status;

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "rub/cases/output_folder.hpp"
 #include "rub/model/error.hpp"
 
 namespace rub {
@@ -97,7 +98,8 @@ void write_fft_file(const std::filesystem::path& history, const std::filesystem:
                      std::to_string(start) + ", " + std::to_string(end) + "] s");
   const double dt = (times.back() - times.front()) / static_cast<double>(times.size() - 1);
   const Spectrum s = amplitude_spectrum(signals, dt, hann);
-  std::ofstream out(fft, std::ios::trunc);
+  AtomicFile file(fft);
+  std::ostream& out = file.stream();
   out << "frequency_hz";
   for (const auto& c : channels) out << "," << c;
   out << "\n";
@@ -112,7 +114,7 @@ void write_fft_file(const std::filesystem::path& history, const std::filesystem:
     }
     out << "\n";
   }
-  if (!out) throw InputError(fft.string() + ": cannot write");
+  file.commit();
 }
 
 }  // namespace rub

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "json.hpp"
+#include "rub/cases/output_folder.hpp"
 #include "rub/cases/point_file.hpp"
 #include "rub/cases/version.hpp"
 #include "rub/harmonic/continuation.hpp"
@@ -42,16 +43,14 @@ class FrfWriter {
  public:
   FrfWriter(const Case& c, const std::filesystem::path& dir)
       : channels_(frf_channels(c)), dofs_(c.model->dofs()), points_(c.output.points), dir_(dir) {
-    out_.open(dir / "frf.csv", std::ios::trunc);
-    if (!out_) throw InputError((dir / "frf.csv").string() + ": cannot write");
     const int H = c.harmonic.harmonics;
-    out_ << "omega,stable";
+    std::ostringstream header;
+    header << "omega,stable";
     for (const auto& [label, dof] : channels_) {
-      for (int k = 0; k <= H; ++k) out_ << "," << label << ":h" << k;
-      out_ << "," << label << ":max";
+      for (int k = 0; k <= H; ++k) header << "," << label << ":h" << k;
+      header << "," << label << ":max";
     }
-    out_ << "\n";
-    out_.flush();
+    out_.create(dir / "frf.csv", header.view());
     if (points_) {
       std::filesystem::remove_all(dir / "points");
       std::filesystem::create_directories(dir / "points");
@@ -60,13 +59,14 @@ class FrfWriter {
 
   void add(const Solution& s) {
     ++rows_;
-    out_ << number(s.omega) << "," << (s.stable ? 1 : 0);
+    std::string row = number(s.omega);
+    row += s.stable ? ",1" : ",0";
     for (const auto& [label, dof] : channels_) {
       const Eigen::VectorXd h = harmonic_amplitudes(s, dof);
-      for (Index k = 0; k < h.size(); ++k) out_ << "," << number(h(k));
-      out_ << "," << number(max_abs(s, dof));
+      for (Index k = 0; k < h.size(); ++k) (row += ',') += number(h(k));
+      (row += ',') += number(max_abs(s, dof));
     }
-    out_ << "\n";
+    out_.add_row(row);
     out_.flush();
     if (points_) write_point(s);
   }
@@ -93,7 +93,7 @@ class FrfWriter {
   const DofMap& dofs_;
   bool points_;
   std::filesystem::path dir_;
-  std::ofstream out_;
+  RowFile out_;
   long rows_ = 0;
 };
 
@@ -102,9 +102,9 @@ class FrfWriter {
 // `stable` reads 1 there.
 void write_summary(const Case& c, const HarmonicSummary& s, double wall,
                    const std::filesystem::path& dir, int samples, long unknown = 0) {
-  const std::filesystem::path tmp = dir / "summary.json.tmp";
+  AtomicFile file(dir / "summary.json");
   {
-    std::ofstream out(tmp, std::ios::trunc);
+    std::ostream& out = file.stream();
     std::string omegas;
     for (double w : s.turning_point_omegas) omegas += (omegas.empty() ? "" : ", ") + json_number(w);
     out << "{\n"
@@ -130,9 +130,8 @@ void write_summary(const Case& c, const HarmonicSummary& s, double wall,
         << json_string(std::filesystem::absolute(c.file).lexically_normal().string()) << ",\n"
         << "  \"version\": " << json_string(version_string()) << "\n"
         << "}\n";
-    if (!out) throw InputError((dir / "summary.json").string() + ": cannot write");
   }
-  std::filesystem::rename(tmp, dir / "summary.json");
+  file.commit();
 }
 
 }  // namespace
@@ -140,7 +139,9 @@ void write_summary(const Case& c, const HarmonicSummary& s, double wall,
 HarmonicJobResult run_harmonic_job(const Case& c, const HarmonicJobOptions& options) {
   const auto t0 = Clock::now();
   const std::filesystem::path dir = c.output.dir;
-  std::filesystem::create_directories(dir);
+  const OutputLock lock(dir, "rubhb");
+  if (!lock.note().empty())
+    std::cerr << "rubhb: note: " << dir.string() << ": " << lock.note() << "\n";
   write_resolved_case(c, dir);
   FrfWriter frf(c, dir);
 

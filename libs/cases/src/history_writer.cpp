@@ -1,18 +1,12 @@
 #include "history_writer.hpp"
 
 #include <charconv>
-#include <chrono>
 #include <cmath>
 
 #include "rub/model/error.hpp"
 
 namespace rub::detail {
 namespace {
-
-double wall_seconds() {
-  using namespace std::chrono;
-  return duration<double>(steady_clock::now().time_since_epoch()).count();
-}
 
 void append_number(std::string* line, double x) {
   char buf[64];
@@ -69,18 +63,11 @@ HistoryWriter::HistoryWriter(const Case& c, std::filesystem::path file)
   row_.resize(c.output.channels.size());
 }
 
-HistoryWriter::~HistoryWriter() {
-  if (out_) std::fclose(out_);
-}
-
 void HistoryWriter::start(const Eigen::VectorXd& q0, const Eigen::VectorXd& v0,
                           const Marcher& marcher) {
-  out_ = std::fopen(file_.c_str(), "wb");
-  if (!out_) throw InputError(file_.string() + ": cannot write the history file");
   std::string header = "t,theta,omega";
   for (const auto& ch : case_.output.channels) header += "," + ch.label;
-  header += "\n";
-  std::fputs(header.c_str(), out_);
+  out_.create(file_, header);
   const Instant i0 = case_.schedule->at(0.0);
   write_row(0.0, i0, q0, v0, marcher);
   next_row_ = 1;
@@ -88,14 +75,8 @@ void HistoryWriter::start(const Eigen::VectorXd& q0, const Eigen::VectorXd& v0,
 }
 
 void HistoryWriter::resume(long next_row, long bytes) {
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(file_, ec);
-  if (ec || static_cast<long>(size) < bytes)
-    throw InputError(file_.string() + ": shorter than the checkpoint says (" +
-                     std::to_string(bytes) + " bytes): cannot restart");
-  std::filesystem::resize_file(file_, static_cast<std::uintmax_t>(bytes));
-  out_ = std::fopen(file_.c_str(), "ab");
-  if (!out_) throw InputError(file_.string() + ": cannot append to the history file");
+  if (bytes < 0) throw InputError(file_.string() + ": the checkpoint's position is negative");
+  out_.resume(file_, static_cast<std::uintmax_t>(bytes));
   next_row_ = next_row;
 }
 
@@ -129,8 +110,7 @@ void HistoryWriter::write_row(double t, const Instant& from, const Eigen::Vector
     line_ += ',';
     append_number(&line_, x);
   }
-  line_ += '\n';
-  std::fputs(line_.c_str(), out_);
+  out_.add_row(line_);
 }
 
 void HistoryWriter::on_step(const MarchPoint& from, const MarchPoint& to, const Marcher& marcher) {
@@ -144,17 +124,8 @@ void HistoryWriter::on_step(const MarchPoint& from, const MarchPoint& to, const 
     write_row(t, from.instant, q_, v_, marcher);
     ++next_row_;
   }
-  const double now = wall_seconds();
-  if (now - last_flush_ > 0.25) {
-    std::fflush(out_);
-    last_flush_ = now;
-  }
 }
 
-long HistoryWriter::flush() {
-  std::fflush(out_);
-  last_flush_ = wall_seconds();
-  return std::ftell(out_);
-}
+long HistoryWriter::flush() { return static_cast<long>(out_.flush()); }
 
 }  // namespace rub::detail

@@ -8,12 +8,12 @@
 // interpolated state, on the step from t0 to t_k, with the element's
 // committed history as the marcher holds it after the step.
 
-#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "rub/cases/case.hpp"
+#include "rub/cases/output_folder.hpp"
 #include "rub/timedomain/marcher.hpp"
 
 namespace rub::detail {
@@ -26,7 +26,6 @@ void hermite(double t0, const Eigen::VectorXd& q0, const Eigen::VectorXd& v0, do
 class HistoryWriter {
  public:
   HistoryWriter(const Case& c, std::filesystem::path file);
-  ~HistoryWriter();
   HistoryWriter(const HistoryWriter&) = delete;
   HistoryWriter& operator=(const HistoryWriter&) = delete;
 
@@ -36,7 +35,8 @@ class HistoryWriter {
   void resume(long next_row, long bytes);
   // Writes the rows inside (from.t, to.t].
   void on_step(const MarchPoint& from, const MarchPoint& to, const Marcher& marcher);
-  // Flushes to the OS; returns the file size (for checkpoints).
+  // Hands the rows to the OS (whole rows only, as they go too); returns the file size
+  // (for checkpoints).
   long flush();
   long next_row() const { return next_row_; }
   long rows_written() const { return next_row_; }
@@ -47,7 +47,7 @@ class HistoryWriter {
 
   const Case& case_;
   std::filesystem::path file_;
-  std::FILE* out_ = nullptr;
+  RowFile out_;
   long next_row_ = 0;
   long last_row_ = 0;  // index of the last row (t <= duration)
   std::string line_;
@@ -62,7 +62,6 @@ class HistoryWriter {
   };
   std::vector<ProbeGroup> groups_;
   std::vector<double> row_;
-  double last_flush_ = 0.0;
 };
 
 }  // namespace rub::detail

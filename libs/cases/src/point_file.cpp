@@ -5,10 +5,16 @@
 #include <fstream>
 #include <sstream>
 
+#include "rub/cases/output_folder.hpp"
 #include "rub/model/error.hpp"
+#include "rub/model/input_file.hpp"
 #include "toml_params.hpp"
 
 namespace rub {
+namespace {
+// The most harmonics rubhb computes (HarmonicOptions::validate).
+constexpr long kMaxHarmonics = 4096;
+}  // namespace
 
 void HarmonicPoint::state_at(double t, Eigen::VectorXd* q, Eigen::VectorXd* v) const {
   const auto n = static_cast<Index>(labels.size());
@@ -30,6 +36,7 @@ HarmonicPoint read_point_file(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in || std::filesystem::is_directory(file))
     throw InputError(file.string() + ": cannot open the point file");
+  check_input_file(file, kMaxCaseFileBytes, "point file");
   std::ostringstream text;
   text << in.rdbuf();
   detail::CaseContext ctx;
@@ -50,21 +57,29 @@ HarmonicPoint read_point_file(const std::filesystem::path& file) {
   if (nu < 1 || nu > 1000) throw top.error("nu", "must be in [1, 1000]");
   p.nu = static_cast<int>(nu);
   const long h = top.integer("harmonics");
-  if (h < 0 || h > 100000) throw top.error("harmonics", "must be >= 0");
+  if (h < 0 || h > kMaxHarmonics)
+    throw top.error("harmonics", "must be in [0, " + std::to_string(kMaxHarmonics) + "]");
   p.harmonics = static_cast<int>(h);
   p.stable = top.boolean_or("stable", true);
   p.index = top.integer_or("index", 0);
   const detail::TomlParams coeffs = top.child("coefficients");
   const std::vector<std::string> labels = coeffs.keys();
+  // Every row's length is checked before the matrix is allocated: a header that
+  // lies about H cannot ask for memory the file does not hold.
+  for (const std::string& label : labels) {
+    const toml::node* n = coeffs.node(label);
+    const toml::array* a = n ? n->as_array() : nullptr;
+    if (!a)
+      throw coeffs.error(label, "expected an array of 2H + 1 numbers (quote dotted labels: "
+                                "\"disk.x\" = [...])");
+    if (a->size() != static_cast<size_t>(2 * p.harmonics + 1))
+      throw coeffs.error(label, "has " + std::to_string(a->size()) +
+                                    " numbers; expected 2H + 1 = " +
+                                    std::to_string(2 * p.harmonics + 1));
+  }
   p.coefficients.resize(static_cast<Index>(labels.size()), 2 * p.harmonics + 1);
   for (size_t i = 0; i < labels.size(); ++i) {
-    if (coeffs.node(labels[i])->is_table())
-      throw coeffs.error(labels[i], "expected an array of 2H + 1 numbers (quote dotted labels: "
-                                    "\"disk.x\" = [...])");
     const std::vector<double> c = coeffs.numbers(labels[i]);
-    if (c.size() != static_cast<size_t>(2 * p.harmonics + 1))
-      throw coeffs.error(labels[i], "has " + std::to_string(c.size()) + " numbers; expected 2H + 1 = " +
-                                        std::to_string(2 * p.harmonics + 1));
     for (size_t k = 0; k < c.size(); ++k) {
       if (!std::isfinite(c[k])) throw coeffs.error(labels[i], "entries must be finite");
       p.coefficients(static_cast<Index>(i), static_cast<Index>(k)) = c[k];
@@ -100,10 +115,7 @@ void write_point_file(const std::filesystem::path& file, const HarmonicPoint& p)
       s << (k ? ", " : "") << num(p.coefficients(static_cast<Index>(i), k));
     s << "]\n";
   }
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out << s.str();
-  out.flush();
-  if (!out) throw InputError(file.string() + ": cannot write the point file");
+  write_file_atomically(file, s.view());
 }
 
 void seed_state(const HarmonicPoint& point, const DofMap& dofs, const std::filesystem::path& file,

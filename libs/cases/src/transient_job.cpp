@@ -3,13 +3,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <iostream>
 
+#include "checkpoint.hpp"
 #include "history_writer.hpp"
 #include "json.hpp"
 #include "rub/cases/fft.hpp"
+#include "rub/cases/output_folder.hpp"
 #include "rub/cases/point_file.hpp"
 #include "rub/cases/version.hpp"
 #include "rub/model/error.hpp"
@@ -23,14 +23,17 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+using detail::Checkpoint;
 using detail::json_number;
 using detail::json_string;
+using detail::read_checkpoint;
+using detail::write_checkpoint;
 
 void write_summary(const Case& c, const MarcherSummary& s, double wall, long rows,
                    const std::filesystem::path& dir) {
-  const std::filesystem::path tmp = dir / "summary.json.tmp";
+  AtomicFile file(dir / "summary.json");
   {
-    std::ofstream out(tmp, std::ios::trunc);
+    std::ostream& out = file.stream();
     out << "{\n"
         << "  \"status\": " << json_string(s.status) << ",\n"
         << "  \"message\": " << json_string(s.message) << ",\n"
@@ -49,56 +52,8 @@ void write_summary(const Case& c, const MarcherSummary& s, double wall, long row
         << "  \"program\": \"rubtm\",\n"
         << "  \"version\": " << json_string(version_string()) << "\n"
         << "}\n";
-    if (!out) throw InputError((dir / "summary.json").string() + ": cannot write");
   }
-  std::filesystem::rename(tmp, dir / "summary.json");
-}
-
-// checkpoint.bin: magic, the writer's position, the wall time so far, the marcher state.
-constexpr char kMagic[8] = {'R', 'U', 'B', 'C', 'K', 'P', '0', '1'};
-
-struct Checkpoint {
-  long next_row = 0;
-  long bytes = 0;
-  double wall = 0.0;
-  std::vector<double> state;
-};
-
-void write_checkpoint(const std::filesystem::path& dir, const Checkpoint& ck) {
-  const std::filesystem::path tmp = dir / "checkpoint.bin.tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    const int64_t header[3] = {ck.next_row, ck.bytes, static_cast<int64_t>(ck.state.size())};
-    out.write(kMagic, sizeof(kMagic));
-    out.write(reinterpret_cast<const char*>(header), sizeof(header));
-    out.write(reinterpret_cast<const char*>(&ck.wall), sizeof(double));
-    out.write(reinterpret_cast<const char*>(ck.state.data()),
-              static_cast<std::streamsize>(ck.state.size() * sizeof(double)));
-    if (!out) throw InputError(tmp.string() + ": cannot write the checkpoint");
-  }
-  std::filesystem::rename(tmp, dir / "checkpoint.bin");
-}
-
-Checkpoint read_checkpoint(const std::filesystem::path& dir) {
-  const std::filesystem::path p = dir / "checkpoint.bin";
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw InputError(p.string() + ": no checkpoint to restart from");
-  char magic[8];
-  int64_t header[3];
-  Checkpoint ck;
-  in.read(magic, sizeof(magic));
-  in.read(reinterpret_cast<char*>(header), sizeof(header));
-  in.read(reinterpret_cast<char*>(&ck.wall), sizeof(double));
-  if (!in || std::memcmp(magic, kMagic, sizeof(kMagic)) != 0 || header[2] < 0 ||
-      header[2] > (int64_t(1) << 34))
-    throw InputError(p.string() + ": not a rubtm checkpoint");
-  ck.next_row = header[0];
-  ck.bytes = header[1];
-  ck.state.resize(static_cast<size_t>(header[2]));
-  in.read(reinterpret_cast<char*>(ck.state.data()),
-          static_cast<std::streamsize>(ck.state.size() * sizeof(double)));
-  if (!in) throw InputError(p.string() + ": truncated checkpoint");
-  return ck;
+  file.commit();
 }
 
 // One progress line on the terminal, refreshed at most 5 times a second.
@@ -136,15 +91,25 @@ TransientJobResult run_transient_job(const Case& c, const TransientJobOptions& o
   if (!(c.duration > 0.0))
     throw InputError(c.file.string() + ": [timedomain] duration: required (> 0) for rubtm");
   const std::filesystem::path dir = c.output.dir;
-  std::filesystem::create_directories(dir);
+  const OutputLock lock(dir, "rubtm");
+  if (!lock.note().empty())
+    std::cerr << "rubtm: note: " << dir.string() << ": " << lock.note() << "\n";
 
   Marcher marcher(*c.model, c.all_elements(), *c.schedule, c.timedomain);
   detail::HistoryWriter history(c, dir / "history.csv");
 
   double wall_before = 0.0;
   if (options.restart) {
-    const Checkpoint ck = read_checkpoint(dir);
-    marcher.restore(ck.state);
+    const std::filesystem::path file = dir / "checkpoint.bin";
+    const Checkpoint ck = read_checkpoint(file);
+    try {
+      marcher.restore(ck.state);
+    } catch (const InputError& e) {
+      throw InputError(file.string() + ": " + e.what());
+    }
+    if (!(marcher.time() >= 0.0 && marcher.time() <= c.duration))
+      throw InputError(file.string() + ": its time " + std::to_string(marcher.time()) +
+                       " s lies outside the run");
     history.resume(ck.next_row, ck.bytes);
     wall_before = ck.wall;
   } else {
@@ -161,6 +126,12 @@ TransientJobResult run_transient_job(const Case& c, const TransientJobOptions& o
     write_resolved_case(c, dir);
     marcher.set_state(0.0, q0, v0);
     history.start(q0, v0, marcher);
+    // A checkpoint at t = 0 too, so that a run killed before its first one restarts.
+    Checkpoint ck;
+    ck.bytes = history.flush();
+    ck.next_row = history.next_row();
+    ck.state = marcher.save();
+    write_checkpoint(dir, ck);
   }
 
   MarcherSummary summary;

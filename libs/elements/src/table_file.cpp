@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "rub/model/error.hpp"
+#include "rub/model/input_file.hpp"
 
 namespace rub::detail {
 namespace {
@@ -36,8 +37,10 @@ bool parse_double(const std::string& s, double* x) {
 }  // namespace
 
 TwoColumnTable read_two_column_table(const std::filesystem::path& path, size_t min_rows) {
-  std::ifstream in(path);
   const std::string file = path.string();
+  if (!std::filesystem::exists(path)) throw input_error(file, 0, "cannot open the table file");
+  check_input_file(path, kMaxTableFileBytes, "table file");
+  std::ifstream in(path);
   if (!in) throw input_error(file, 0, "cannot open the table file");
   TwoColumnTable table;
   std::string line;

@@ -30,7 +30,8 @@ std::optional<std::string> normal_component(std::string_view text) {
 DofMap read_dof_csv(const std::filesystem::path& path) {
   const std::string file = path.string();
   bool unterminated = false;
-  const std::vector<std::string> lines = detail::read_lines(path, &unterminated);
+  const std::vector<std::string> lines =
+      detail::read_lines(path, &unterminated, kMaxTableFileBytes, "DOF-map CSV");
   if (unterminated && !detail::trim(lines.back()).empty() &&
       detail::trim(lines.back()).front() != '#')
     detail::fail_unterminated(file, lines.size());

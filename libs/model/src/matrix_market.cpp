@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "rub/model/error.hpp"
+#include "rub/model/input_file.hpp"
 #include "rub/model/readers.hpp"
 #include "text_input.hpp"
 
@@ -16,7 +17,7 @@ using detail::quote_token;
 
 // Largest dimension accepted (Eigen's sparse index is int) and largest dense
 // array (values), so that a mangled size line cannot ask for absurd memory.
-constexpr long long kMaxDimension = 100'000'000;
+constexpr long long kMaxDimension = kMaxMatrixDimension;
 constexpr long long kMaxArrayValues = 200'000'000;
 
 struct Entry {

@@ -11,6 +11,7 @@
 
 #include "op4_detail.hpp"
 #include "rub/model/error.hpp"
+#include "rub/model/input_file.hpp"
 #include "rub/model/readers.hpp"
 #include "text_input.hpp"
 
@@ -19,7 +20,7 @@ namespace {
 
 using detail::quote_token;
 
-constexpr long long kMaxDimension = 100'000'000;
+constexpr long long kMaxDimension = kMaxMatrixDimension;
 constexpr long long kBigmatRows = 65536;
 
 using detail::Op4Matrix;

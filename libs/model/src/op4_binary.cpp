@@ -11,11 +11,12 @@
 
 #include "op4_detail.hpp"
 #include "rub/model/error.hpp"
+#include "rub/model/input_file.hpp"
 
 namespace rub::detail {
 namespace {
 
-constexpr long long kMaxDimension = 100'000'000;
+constexpr long long kMaxDimension = kMaxMatrixDimension;
 
 class Op4BinaryReader {
  public:

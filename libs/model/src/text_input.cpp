@@ -11,7 +11,9 @@
 
 namespace rub::detail {
 
-std::string read_bytes(const std::filesystem::path& path) {
+std::string read_bytes(const std::filesystem::path& path, std::uintmax_t limit,
+                       std::string_view what) {
+  check_input_file(path, limit, what);
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     const int err = errno;
@@ -24,10 +26,9 @@ std::string read_bytes(const std::filesystem::path& path) {
   return buffer.str();
 }
 
-std::vector<std::string> read_lines(const std::filesystem::path& path, bool* unterminated) {
-  if (std::filesystem::is_directory(path))
-    throw InputError(path.string() + ": is a directory, expected a file");
-  const std::string bytes = read_bytes(path);
+std::vector<std::string> read_lines(const std::filesystem::path& path, bool* unterminated,
+                                    std::uintmax_t limit, std::string_view what) {
+  const std::string bytes = read_bytes(path, limit, what);
   std::vector<std::string> lines;
   size_t start = 0;
   while (start < bytes.size()) {

@@ -9,17 +9,24 @@
 #include <string_view>
 #include <vector>
 
+#include "rub/model/input_file.hpp"
+
 namespace rub::detail {
 
 // The file's lines without their line ends ("\n" or "\r\n"); throws InputError
 // when the file cannot be opened or read. *unterminated (may be null) is set
 // when the last line has no line end: a truncated file, if that line holds data.
-std::vector<std::string> read_lines(const std::filesystem::path& path,
-                                    bool* unterminated = nullptr);
+// The file is checked first (check_input_file: a regular file of at most `limit`
+// bytes; `what` names its kind in messages).
+std::vector<std::string> read_lines(const std::filesystem::path& path, bool* unterminated = nullptr,
+                                    std::uintmax_t limit = kMaxMatrixFileBytes,
+                                    std::string_view what = "matrix file");
 // Throws "file:N: the file ends inside this line ..." for an unterminated last line.
 [[noreturn]] void fail_unterminated(const std::string& file, size_t line_count);
 // The whole file as bytes; throws InputError when it cannot be read.
-std::string read_bytes(const std::filesystem::path& path);
+std::string read_bytes(const std::filesystem::path& path,
+                       std::uintmax_t limit = kMaxMatrixFileBytes,
+                       std::string_view what = "matrix file");
 
 std::string_view trim(std::string_view text);
 std::vector<std::string_view> split_whitespace(std::string_view text);

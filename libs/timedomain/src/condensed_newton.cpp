@@ -109,7 +109,7 @@ Status StepSolver::evaluate_b(const Step& step, const Eigen::VectorXd& z,
                                want_v ? &dv : nullptr, s.trial.get());
     }
     if (st != Status::ok || !s.f.allFinite()) {
-      if (message) *message = s.element->describe() + (st == Status::fatal ? ": fatal" : ": retry");
+      if (message) *message = slot_trouble(s, st);
       return st == Status::fatal ? Status::fatal : Status::retry;
     }
     for (Index i = 0; i < m; ++i) g[s.zmap[static_cast<size_t>(i)]] += s.f[i];

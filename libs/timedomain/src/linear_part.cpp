@@ -8,6 +8,14 @@
 #include "rub/model/error.hpp"
 
 namespace rub::detail {
+
+std::string slot_trouble(const ElementSlot& s, Status st) {
+  const std::string who = s.element->describe();
+  if (st == Status::fatal) return who + ": fatal";
+  if (!s.f.allFinite()) return who + " returned a non-finite force (NaN or Inf)";
+  return who + " asked for a shorter step";
+}
+
 namespace {
 
 double max_abs(const SparseMatrix& a) {

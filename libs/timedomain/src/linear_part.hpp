@@ -65,6 +65,11 @@ struct ElementSlot {
   Index size() const { return static_cast<Index>(dofs.size()); }
 };
 
+// For messages, why an evaluation of s (status st, force in s.f) was not used:
+// "element 3 (x): fatal", "... returned a non-finite force (NaN or Inf)" or
+// "... asked for a shorter step".
+std::string slot_trouble(const ElementSlot& s, Status st);
+
 class LinearPart {
  public:
   // Classifies the elements (filling slots[i].kind, zmap, by the shared

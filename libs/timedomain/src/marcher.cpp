@@ -94,7 +94,7 @@ struct Marcher::Impl {
       const Status st = e.element->evaluate(step, e.q, e.v, e.committed.get(), e.f, nullptr,
                                             nullptr, e.trial.get());
       if (st != Status::ok || !e.f.allFinite()) {
-        *message = e.element->describe() + (st == Status::fatal ? ": fatal" : ": retry");
+        *message = slot_trouble(e, st);
         return st == Status::fatal ? Status::fatal : Status::retry;
       }
       for (Index i = 0; i < e.size(); ++i) p[e.dofs[static_cast<size_t>(i)]] += e.f[i];
@@ -463,6 +463,8 @@ void Marcher::restore(std::span<const double> s) {
     take_vec(e.f_committed);
     e.f = e.f_committed;
     const double len = take();
+    if (!(len >= -1.0 && len <= static_cast<double>(s.size())))
+      throw InputError("checkpoint: damaged history length of " + e.element->describe());
     if ((len >= 0.0) != (e.committed != nullptr))
       throw InputError("checkpoint: element histories differ from " + e.element->describe());
     if (len > 0.0) {

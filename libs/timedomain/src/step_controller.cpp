@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rub/model/error.hpp"
+
 namespace rub::detail {
 
 StepController::StepController(const MarcherOptions& options) : o_(options) {
@@ -96,6 +98,10 @@ void StepController::save(std::vector<double>* out) const {
 }
 
 void StepController::load(const double* in) {
+  // A checkpoint is outside input: a damaged one must not give a step off the ladder.
+  if (!(in[0] >= 0.0 && in[0] <= max_level_ && in[0] == std::floor(in[0])) ||
+      !(in[1] >= 0.0 && in[1] <= 1e9) || !(in[2] >= 0.0 && in[2] <= 1e18) || !std::isfinite(in[3]))
+    throw InputError("checkpoint: the step controller's state is out of range");
   level_ = static_cast<int>(in[0]);
   quiet_ = static_cast<int>(in[1]);
   grid_ = in[2];

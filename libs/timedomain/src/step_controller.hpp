@@ -41,7 +41,7 @@ class StepController {
   double dt_event() const { return dt_event_; }
   int level() const { return level_; }
 
-  // Checkpoint state (4 numbers).
+  // Checkpoint state (4 numbers); load() throws InputError for numbers no save() gives.
   void save(std::vector<double>* out) const;
   void load(const double* in);
 
