@@ -34,3 +34,12 @@ add_dependencies(test_faults rubtm rubhb)
 add_test(NAME test_faults_long COMMAND test_faults)
 set_tests_properties(test_faults_long PROPERTIES LABELS "unit;long" ENVIRONMENT RUB_FAULT_MOMENTS=20
                                                  TIMEOUT 900)
+
+# Resource bounds: huge or lying inputs end in exit 2 under a 1 GiB address-space limit.
+rub_add_test(test_resource_bounds SOURCES test_resource_bounds.cpp LIBS rub::cases)
+target_compile_definitions(test_resource_bounds PRIVATE RUB_RUBTM="$<TARGET_FILE:rubtm>"
+                                                        RUB_RUBHB="$<TARGET_FILE:rubhb>")
+if(RUB_SANITIZE)
+  target_compile_definitions(test_resource_bounds PRIVATE RUB_SANITIZED=1)
+endif()
+add_dependencies(test_resource_bounds rubtm rubhb)

@@ -11,9 +11,7 @@
 // The moments come from a seeded generator (RUB_FAULT_SEED overrides the seed);
 // each is printed, so a failure can be replayed.
 #include <doctest/doctest.h>
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -30,8 +28,8 @@
 #include "rub/cases/case.hpp"
 #include "rub/cases/output_folder.hpp"
 #include "rub/cases/transient_job.hpp"
+#include "spawn.hpp"
 
-extern char** environ;
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
@@ -97,35 +95,11 @@ long summary_count(const fs::path& p, const std::string& key) {
   return std::stol(s.substr(at + key.size() + 4));
 }
 
-pid_t spawn(const std::string& program, const std::vector<std::string>& args,
-            const fs::path& out_file) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_file.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  std::vector<std::string> all = {program};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& x : all) argv.push_back(x.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  REQUIRE(posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ) == 0);
-  posix_spawn_file_actions_destroy(&actions);
-  return pid;
-}
-
-// Exit code, or minus the signal for a process killed by a signal.
-int wait_for(pid_t pid) {
-  int status = 0;
-  REQUIRE(waitpid(pid, &status, 0) == pid);
-  if (WIFSIGNALED(status)) return -WTERMSIG(status);
-  REQUIRE(WIFEXITED(status));
-  return WEXITSTATUS(status);
-}
+using rub::test::spawn;
+using rub::test::wait_for;
 
 int run(const std::vector<std::string>& args, const fs::path& out_file) {
-  return wait_for(spawn(RUB_RUBTM, args, out_file));
+  return rub::test::run(RUB_RUBTM, args, out_file);
 }
 
 // The Jeffcott example (unbalance, snubber ring with friction: contact events
@@ -375,10 +349,14 @@ TEST_CASE("SIGKILL at random moments: the last checkpoint restarts, bit for bit"
     REQUIRE((code == -SIGKILL || code == 0));
     if (code == 0 || !fs::exists(out / "checkpoint.bin")) continue;  // done, or not begun
     ++killed;
+    // Killed while it held the folder (not in its last instants, after the release):
+    // the restart takes the dead run's lock over and says so.
+    const bool held = fs::exists(out / rub::OutputLock::kFileName);
     const fs::path said = out.string() + "_restart.txt";
     REQUIRE(run(restart_args(out), said) == 0);
-    CHECK(slurp(said).find("took over the stale lock of rubtm (pid " + std::to_string(pid)) !=
-          std::string::npos);
+    if (held)
+      CHECK(slurp(said).find("took over the stale lock of rubtm (pid " + std::to_string(pid)) !=
+            std::string::npos);
     check_summary(out / "summary.json", "ok");
     CHECK(slurp(out / "history.csv") == reference);
     fs::remove_all(out);

@@ -120,6 +120,12 @@ void bind_output(const TomlParams& out, const std::string& stem, Case* c) {
   if (c->duration > 0.0 && !c->output.fft_channels.empty() &&
       !(c->output.fft_end > c->output.fft_start && c->output.fft_end <= c->duration * (1 + 1e-12)))
     throw out.error("fft_end", "must be in (fft_start, duration]");
+  // fft.csv reads its window of history.csv into memory: bound it before the run.
+  constexpr double kMaxFftRows = 67108864.0;  // 2^26 samples, 512 MiB per channel
+  if (!c->output.fft_channels.empty() && c->output.interval > 0.0 &&
+      (c->output.fft_end - c->output.fft_start) / c->output.interval > kMaxFftRows)
+    throw out.error("fft_channels", "the fft window [fft_start, fft_end] holds more than 2^26 = "
+                                    "67108864 history rows: raise interval or shorten the window");
   c->output.fft_window = out.string_or("fft_window", "hann");
   if (c->output.fft_window != "hann" && c->output.fft_window != "none")
     throw out.error("fft_window", "expected hann or none");

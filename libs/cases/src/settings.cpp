@@ -116,6 +116,8 @@ void bind_harmonic(const TomlParams& p, double omega0, HarmonicOptions* h) {
   };
   h->harmonics = integer("harmonics", d.harmonics);
   h->samples = integer("samples", d.samples);
+  // AFT work arrays are samples x non-linear DOFs: bound them before any allocation.
+  if (h->samples > (1L << 20)) throw p.error("samples", "must be <= 1048576 (2^20) per period");
   h->nu = integer("nu", d.nu);
   h->tolerance = p.number_or("tolerance", d.tolerance);
   h->absolute_tolerance = p.number_or("absolute_tolerance", d.absolute_tolerance);
