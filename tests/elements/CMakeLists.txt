@@ -2,7 +2,7 @@
 # executable (label unit). New files are picked up without a line here.
 file(GLOB _rub_element_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 if(RUB_SANITIZE)  # the allocation counter interposes malloc, which ASan owns
-  list(FILTER _rub_element_tests EXCLUDE REGEX "/test_no_allocation\\.cpp$")
+  list(FILTER _rub_element_tests EXCLUDE REGEX "/test_(liner_)?no_allocation\\.cpp$")
 endif()
 foreach(file ${_rub_element_tests})
   get_filename_component(t ${file} NAME_WE)

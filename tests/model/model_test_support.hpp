@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "rub/model/error.hpp"
+#include "input_error_of.hpp"
 #include "rub/model/linear_model.hpp"
 
 namespace rub::test {
@@ -42,16 +43,7 @@ inline std::filesystem::path write_file(const std::string& name, const std::stri
   return path;
 }
 
-// what() of the InputError that f throws, or "<no error>".
-template <class F>
-std::string input_error_of(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "<no error>";
-}
+using rub::testing::input_error_of;  // what() of the InputError that f throws
 
 inline bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;

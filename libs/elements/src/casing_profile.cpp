@@ -56,6 +56,10 @@ CasingProfile::CasingProfile(std::vector<CasingProfileParams> profiles)
     }
     if (p.kind == ProfileKind::ramp && (!(p.fall >= 0.0) || p.width + p.fall > kTwoPi))
       detail::bad_param(w, type, "fall", p.fall, "must be >= 0 with width + fall <= 2 pi");
+    if (p.kind == ProfileKind::segment && !(p.taper >= 0.0 && p.taper <= 0.5 * p.width))
+      detail::bad_param(w, type, "taper", p.taper, "must be in [0, width/2]");
+    if (p.kind != ProfileKind::segment && p.taper != 0.0)
+      detail::bad_param(w, type, "taper", p.taper, "applies to a segment only");
     if (p.kind == ProfileKind::ovality && p.lobes < 1)
       detail::bad_param(w, type, "lobes", p.lobes, "must be >= 1");
     if (p.kind == ProfileKind::offset) {
@@ -122,7 +126,12 @@ double CasingProfile::one(const CasingProfileParams& p, double phi, double t, do
     }
     case ProfileKind::segment: {
       const double d = wrap_centred(phi - centre);
-      return std::abs(d) <= 0.5 * p.width ? h : 0.0;
+      const double edge = 0.5 * p.width - std::abs(d);  // how far inside the edge
+      if (edge < 0.0) return 0.0;
+      if (p.taper <= 0.0 || edge >= p.taper) return h;
+      const double x = edge / p.taper;  // C1 taper S(x) = 3 x^2 - 2 x^3
+      ds = -(d > 0.0 ? 1.0 : -1.0) * h * 6.0 * x * (1.0 - x) / p.taper;
+      return h * x * x * (3.0 - 2.0 * x);
     }
     case ProfileKind::ovality:
       ds = -h * p.lobes * std::sin(p.lobes * (phi - centre));
@@ -162,6 +171,10 @@ CasingProfileParams read_casing_profile(const DeclaredParams& p) {
     if (s.kind == ProfileKind::ramp) {
       s.fall = p.number("fall");
       if (s.width + s.fall > kTwoPi) throw p.error("fall", "width + fall must be <= 2 pi");
+    }
+    if (s.kind == ProfileKind::segment) {
+      s.taper = p.number("taper");
+      if (s.taper > 0.5 * s.width) throw p.error("taper", "must be <= width/2");
     }
   }
   return s;
@@ -206,6 +219,13 @@ const TableDeclaration& casing_profile_declaration() {
                 .unit = "rad",
                 .range = decl::non_negative(),
                 .meaning = "ramp: angle over which it falls back to 0 (0: a step)"},
+               {.name = "taper",
+                .kind = KeyKind::number,
+                .fallback = decl::value(0.0),
+                .unit = "rad",
+                .range = decl::non_negative(),
+                .meaning = "segment: width of each edge, falling C1 (3x^2 - 2x^3) to 0 at "
+                           "width/2 (0: sharp); at least 2 liner cells"},
                {.name = "lobes",
                 .kind = KeyKind::integer,
                 .fallback = decl::value(2L),

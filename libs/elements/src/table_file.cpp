@@ -9,7 +9,6 @@
 #include "rub/model/input_file.hpp"
 
 namespace rub::detail {
-namespace {
 
 std::vector<std::string> split_fields(const std::string& line) {
   std::vector<std::string> out;
@@ -33,8 +32,6 @@ bool parse_double(const std::string& s, double* x) {
   auto [ptr, ec] = std::from_chars(begin, end, *x);
   return ec == std::errc() && ptr == end;
 }
-
-}  // namespace
 
 TwoColumnTable read_two_column_table(const std::filesystem::path& path, size_t min_rows) {
   const std::string file = path.string();
@@ -72,6 +69,7 @@ TwoColumnTable read_two_column_table(const std::filesystem::path& path, size_t m
       throw input_error(file, line_no, "the first column must increase strictly");
     table.x.push_back(x);
     table.y.push_back(y);
+    table.lines.push_back(line_no);
     seen_row = true;
   }
   if (table.x.size() < min_rows)

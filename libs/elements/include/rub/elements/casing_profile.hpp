@@ -8,15 +8,19 @@
 //   ramp       angle, width, height, fall (default 0): rises linearly from 0 at
 //              `angle` to height at angle + width (in the direction of rotation),
 //              then falls back to 0 over `fall` (0: a step)
-//   segment    angle, width, height: height on |dphi| <= width/2, 0 elsewhere
-//              (an annular segment; with `rate` it advances radially in time)
+//   segment    angle, width, height, taper (default 0): height on |dphi| <= width/2 - taper,
+//              falling to 0 at |dphi| = width/2 by the C1 cubic S(x) = 3x^2 - 2x^3 of
+//              x = (width/2 - |dphi|)/taper (taper 0: sharp edges); an annular segment,
+//              with `rate` advancing radially in time (PHYSICS.md section 6: the liner
+//              keeps its datum on the casing, so each pass meets fresh material)
 //   ovality    lobes (n >= 1), amplitude, angle: amplitude cos(n dphi)
 //   offset     dx, dy (m, displacement of the casing centre), vx, vy (m/s, default 0):
 //              reduction = -(dx + vx t) cos phi - (dy + vy t) sin phi
 // Motion in time (every kind but offset):
 //   angular_speed (rad/s, default 0): angle(t) = angle + angular_speed t
 //   rate (m/s) and start (s, default 0): the height (amplitude) grows as
-//     rate (t - start), from 0 at `start`, capped at `height` when height is given.
+//     rate (t - start), from 0 at `start`, capped at `height` when height is given
+//     (h = v_adv clamp(t - t0, 0, t1 - t0) with t1 = start + height/rate).
 
 #include <limits>
 #include <string>
@@ -32,6 +36,7 @@ struct CasingProfileParams {
   double width = 0.0;          // rad, (0, 2 pi]
   double height = std::numeric_limits<double>::quiet_NaN();  // m; NaN: unlimited (rate only)
   double fall = 0.0;           // rad, ramp only
+  double taper = 0.0;          // rad, segment only: width of each C1 edge, [0, width/2]
   int lobes = 2;               // ovality only
   double dx = 0.0, dy = 0.0, vx = 0.0, vy = 0.0;  // offset only
   double angular_speed = 0.0;  // rad/s
