@@ -8,6 +8,10 @@
 #include <vector>
 
 #include "rub/elements/casing_profile.hpp"
+
+#include "input_error_of.hpp"
+#include "map_params.hpp"
+#include "rub/elements/element_declaration.hpp"
 #include "rub/model/error.hpp"
 
 using namespace rub;
@@ -104,4 +108,16 @@ TEST_CASE("a taper wider than half the segment, or on another kind, is an error 
   CasingProfileParams h;
   h.kind = ProfileKind::high_spot, h.width = 0.5, h.height = 1e-4, h.taper = 0.1;
   CHECK_THROWS_AS(CasingProfile{{h}}, InputError);
+}
+
+TEST_CASE("the profile table reads taper for a segment and names it in errors") {
+  rub::testing::MapParams t("[element 2] profiles[1]");
+  t.set("kind", "segment").set("angle", 1.0).set("width", 0.6).set("height", 1e-4).set("taper", 0.1);
+  const CasingProfileParams s = read_casing_profile(DeclaredParams(t, casing_profile_declaration()));
+  CHECK(s.taper == 0.1);
+  CHECK(CasingProfile({s}).reduction(1.25, 0.0) == doctest::Approx(0.5e-4));
+  t.set("taper", 0.4);
+  const std::string m = rub::testing::input_error_of(
+      [&] { read_casing_profile(DeclaredParams(t, casing_profile_declaration())); });
+  CHECK(m.find("[element 2] profiles[1] taper = 0.4: must be <= width/2") != std::string::npos);
 }
