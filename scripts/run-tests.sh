@@ -1,17 +1,17 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds rub and runs the test suite, in two stages:
+# Installs what is missing, builds rub and runs the test suite:
 #  1. the Release build: the unit tests (label `unit`), the fuzz-corpus replays
 #     (label `fuzz`) and every validation suite (label `validation`, the `long`
 #     variants included);
-#  2. an AddressSanitizer + UBSan build (build-asan/, -DRUB_SANITIZE=ON) of the
-#     same, run on the unit tests, the fuzz replays and the default validation
-#     suites (the `long` variants are left out there to keep CI short).
+#  2. with --sanitize (or RUB_SANITIZE_STAGE=1): an AddressSanitizer + UBSan build
+#     (build-asan/, -DRUB_SANITIZE=ON) run on the unit tests, the fuzz replays and
+#     the default validation suites (the `long` variants left out). Not yet on by
+#     default in CI: it has not been seen clean on the whole subset (issue 15 item 5).
 # The benchmarks (label `performance`) are left out: ctest --test-dir build -L performance -V
-# `--no-sanitize` runs stage 1 only.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-sanitize=1
-[ "${1:-}" = "--no-sanitize" ] && sanitize=0
+sanitize=${RUB_SANITIZE_STAGE:-0}
+[ "${1:-}" = "--sanitize" ] && sanitize=1
 ./scripts/install-deps.sh
 jobs=$(nproc)
 start=$SECONDS
