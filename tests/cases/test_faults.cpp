@@ -300,14 +300,15 @@ TEST_CASE("SIGINT and SIGTERM at random moments; --restart reproduces the run bi
       kill(pid, sig);
       const int code = wait_for(pid);
       // Before main() installs its handlers the signal ends the process, which
-      // has then written nothing; afterwards the run ends cleanly.
-      if (code == -sig) {
-        CHECK_FALSE(fs::exists(out));
+      // has then written nothing; after the run has finished and the handlers
+      // are restored it ends the process too, with the results whole (checked
+      // below); in between the run ends cleanly.
+      if (code == -sig && !fs::exists(out)) {
         ++early;
         continue;
       }
-      REQUIRE((code == 130 || code == 0));
-      if (code == 0) {  // it had finished
+      REQUIRE((code == 130 || code == 0 || code == -sig));
+      if (code != 130) {  // it had finished
         ++finished;
       } else {
         ++interrupted;
