@@ -45,6 +45,7 @@ add_subdirectory(libs/harmonic)
 add_subdirectory(libs/cases)
 add_subdirectory(apps/rubtm)
 add_subdirectory(apps/rubhb)
+add_subdirectory(apps/rubcms)
 
 if(RUB_BUILD_TESTS)
   enable_testing()

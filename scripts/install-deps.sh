@@ -7,8 +7,9 @@ set -euo pipefail
 packages=(
   cmake g++ make pkg-config git ca-certificates
   libeigen3-dev libfftw3-dev libceres-dev libboost-program-options-dev
-  doctest-dev libtomlplusplus-dev libspectra-dev
-  python3 python3-matplotlib
+  doctest-dev libtomlplusplus-dev libspectra-dev libsuitesparse-dev
+  python3 python3-matplotlib python3-numpy
+  gmsh calculix-ccx
 )
 
 missing=()

@@ -58,9 +58,7 @@ const ElementDeclaration& cubic_spring_declaration() {
                      .meaning = "cubic stiffness (negative softens)"},
                 }),
                 .rules = {detail::dof_pair_rule()},
-                .probes = "force (N, on a)",
-                .examples = {"dof = \"disk.x\"\nk3 = 1.0e12",
-                             "dofs = [\"disk.x\", \"casing.x\"]\nk3 = -1.0e10"}},
+                .probes = "force (N, on a)"},
       .build = build};
   return d;
 }

@@ -95,8 +95,7 @@ const ElementDeclaration& table_force_declaration() {
                           .kind = KeyKind::number,
                           .fallback = decl::value(1.0),
                           .range = decl::finite(),
-                          .meaning = "factor on the tabulated force"}},
-                .examples = {"dof = \"disk.x\"\nfile = \"force.csv\"\nscale = 2.0"}},
+                          .meaning = "factor on the tabulated force"}}},
       .build = build};
   return d;
 }
