@@ -330,6 +330,13 @@ double LinerTrack::step_hint(const LinerTrackState& committed, double omega) con
   return std::numeric_limits<double>::infinity();
 }
 
+double LinerTrack::step_hint(const LinerTrackState& committed, int blade, double omega) const {
+  const LinerCursor& c = committed.cursors_[static_cast<std::size_t>(blade)];
+  if (p_.frozen || omega == 0.0 || c.cell < 0 || !in_contact(c.regime))
+    return std::numeric_limits<double>::infinity();
+  return dphi_ / std::abs(omega);
+}
+
 void LinerTrack::wear_map(const LinerTrackState& state, std::span<double> out) const {
   RUB_DEMAND(out.size() == state.wear_.size());
   std::copy(state.wear_.begin(), state.wear_.end(), out.begin());

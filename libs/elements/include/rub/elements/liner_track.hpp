@@ -162,6 +162,8 @@ class LinerTrack {
   // Longest next step (s) the track wants: one cell transit dphi_c/|omega| when
   // any cursor is in contact, else +infinity (PHYSICS.md 11(f)).
   double step_hint(const LinerTrackState& committed, double omega) const;
+  // The same for one blade's cursor.
+  double step_hint(const LinerTrackState& committed, int blade, double omega) const;
 
   // Wear of every cell including the cuts still pending under the blades (what a
   // wear map shows mid-pass); out has cells() entries.
