@@ -19,6 +19,10 @@ target_compile_definitions(test_transient_job PRIVATE RUB_RUBTM="$<TARGET_FILE:r
                                                       RUB_EXAMPLES_DIR="${_examples}")
 add_dependencies(test_transient_job rubtm)
 
+# The examples of every element declaration, through the case loader.
+rub_add_test(test_element_examples SOURCES test_element_examples.cpp
+             LIBS rub::cases tomlplusplus::tomlplusplus)
+
 rub_add_test(test_cli SOURCES test_cli.cpp LIBS rub::cases)
 target_compile_definitions(test_cli PRIVATE RUB_RUBTM="$<TARGET_FILE:rubtm>" RUB_RUBHB="$<TARGET_FILE:rubhb>"
                                             RUB_EXAMPLES_DIR="${_examples}")

@@ -165,3 +165,28 @@ TEST_CASE("a rubhb point seeds rubtm, which stays on the periodic orbit (Duffing
   CHECK(peak == doctest::Approx(best_max).epsilon(1e-4));
   fs::remove_all(out);
 }
+
+TEST_CASE("--list-elements prints the element reference without a case file") {
+  for (const char* exe : {RUB_RUBTM, RUB_RUBHB}) {
+    const std::string program = exe;
+    CAPTURE(program);
+    const Run all = run(exe, {"--list-elements"});
+    CHECK(all.code == 0);
+    CHECK(all.out.find("annular_snub -- ") != std::string::npos);
+    CHECK(all.out.find("cubic_spring -- ") != std::string::npos);
+    CHECK(all.out.find("[damping] -- ") != std::string::npos);
+    const Run one = run(exe, {"--list-elements", "centreline_snub"});
+    CHECK(one.code == 0);
+    CHECK(one.out.find("centreline_snub -- ") == 0);
+    CHECK(one.out.find("slip_velocity") != std::string::npos);
+    CHECK(one.out.find("annular_snub") == std::string::npos);
+    CHECK(run(exe, {"--list-elements=centreline_snub"}).out == one.out);
+    const Run md = run(exe, {"--list-elements", "gap_spring", "--markdown"});
+    CHECK(md.code == 0);
+    CHECK(md.out.find("### `gap_spring`") == 0);
+    CHECK(md.out.find("| `stiffness` | number | required | N/m | > 0 |") != std::string::npos);
+    const Run bad = run(exe, {"--list-elements", "wobbler"});
+    CHECK(bad.code == 2);
+    CHECK(bad.err.find("unknown element type (known: damping, annular_snub") != std::string::npos);
+  }
+}

@@ -101,16 +101,16 @@ TEST_CASE("a matrix header declaring 10^9 rows is refused before any allocation"
               "%%MatrixMarket matrix coordinate real symmetric\n1000000000 1000000000 1\n"
               "1 1 1.0\n");
   refused(RUB_RUBTM, {(d / "case.toml").string(), "--check"}, d,
-          "K.mtx:2: rows = 1000000000: must be 1..10000000");
+          "K.mtx:2: rows = 1000000000: must be 1..1000000");
   // An array file declaring 10^9 x 1 values, holding one.
   write_model(d, "%%MatrixMarket matrix array real general\n1000000000 1\n1.0\n");
   refused(RUB_RUBTM, {(d / "case.toml").string(), "--check"}, d, "rows = 1000000000");
-  // A coordinate file declaring 10^7 x 10^7 with 10^13 entries, holding one.
+  // A coordinate file declaring 10^6 x 10^6 with 10^12 entries, holding one.
   write_model(d,
-              "%%MatrixMarket matrix coordinate real general\n10000000 10000000 10000000000000\n"
+              "%%MatrixMarket matrix coordinate real general\n1000000 1000000 1000000000000\n"
               "1 1 1.0\n");
   refused(RUB_RUBTM, {(d / "case.toml").string(), "--check"}, d,
-          "the file ends after 1 of the 10000000000000 entries");
+          "the file ends after 1 of the 1000000000000 entries");
   // OUTPUT4 ASCII with a header of 10^8 - 1 rows (the most its 8 columns hold).
   write_model(d, "");
   std::ofstream(d / "K.op4") << "       299999999       6       2KAA     1P,3E23.16\n";
@@ -118,7 +118,7 @@ TEST_CASE("a matrix header declaring 10^9 rows is refused before any allocation"
   text.replace(text.find("K.mtx"), 5, "K.op4");
   std::ofstream(d / "case.toml") << text;
   refused(RUB_RUBTM, {(d / "case.toml").string(), "--check"}, d,
-          "NROW = 99999999: must be 1..10000000");
+          "NROW = 99999999: must be 1..1000000");
 }
 
 TEST_CASE("a TOML array of 10^8 elements is refused by the case-file size bound") {

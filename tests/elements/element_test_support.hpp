@@ -20,6 +20,14 @@ inline Step step_at(double t, double theta, double omega, double omega_dot = 0.0
   return s;
 }
 
+// A step of 0.1 s at constant speed 10 rad/s ending at rotor angle theta.
+inline Step at_angle(double theta) {
+  Step s;
+  s.from = {0.0, 0.0, 10.0, 0.0};
+  s.to = {0.1, theta, 10.0, 0.0};
+  return s;
+}
+
 inline Eigen::VectorXd force_of(const Element& e, const Step& step, const Eigen::VectorXd& q,
                                 const Eigen::VectorXd& v) {
   Eigen::VectorXd f(q.size());

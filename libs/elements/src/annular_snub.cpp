@@ -189,7 +189,24 @@ const ElementDeclaration& annular_snub_declaration() {
                 .rules = {"give either profile or profiles",
                           "give either ring_angles or ring_start (with ring_nodes)"},
                 .probes = "per blade j: blade<j>.force (N), blade<j>.incursion (m), "
-                          "blade<j>.contact (0/1), blade<j>.friction (N)"},
+                          "blade<j>.contact (0/1), blade<j>.friction (N)",
+                .examples = {
+                    "rotor = \"disk\"\nblades = 12\nstiffness = 2.0e6\nclearance = 5.0e-4\n"
+                    "friction = 0.15\nblade_angle = 0.1\nradius = 0.3\nslip_velocity = 1.0e-3\n"
+                    "profile = { kind = \"ramp\", angle = 0.0, width = 0.35, height = 6.0e-4, "
+                    "fall = 0.05 }",
+                    "rotor = \"disk\"\nblades = 3\nstiffness = 1.0e6\nclearance = 2.0e-4\n"
+                    "ring_nodes = [\"c1\", \"c2\", \"c3\", \"c4\"]\nring_start = 0.785\n"
+                    "profiles = [\n"
+                    "  { kind = \"high_spot\", angle = 1.0, width = 0.5, height = 1.0e-4, "
+                    "angular_speed = 2.0 },\n"
+                    "  { kind = \"segment\", width = 1.0, taper = 0.1, rate = 1.0e-3, start = 0.1, "
+                    "height = 1.0e-4 },\n"
+                    "  { kind = \"ovality\", lobes = 3, amplitude = 5.0e-5 },\n"
+                    "  { kind = \"offset\", dx = 1.0e-5, dy = 0.0, vx = 0.0, vy = 1.0e-4 },\n"
+                    "]",
+                    "rotor = \"disk\"\nblades = 1\nstiffness = 1.0e6\nclearance = 2.0e-4\n"
+                    "ring_nodes = [\"c1\", \"c2\", \"c3\"]\nring_angles = [0.0, 2.0, 4.0]"}},
       .build = build};
   return d;
 }

@@ -191,7 +191,10 @@ const ElementDeclaration& centreline_snub_declaration() {
                           .unit = "m/s",
                           .range = decl::positive(),
                           .meaning = "regularisation velocity of the friction law (only with radius)"}},
-                .probes = "normal_force (N), friction_force (N), incursion (m), contact (0/1)"},
+                .probes = "normal_force (N), friction_force (N), incursion (m), contact (0/1)",
+                .examples = {"rotor = \"disk\"\nclearance = 1.0e-4\nstiffness = 1.0e7\nfriction = 0.1",
+                             "rotor = \"disk\"\nstator = \"casing\"\nclearance = 1.0e-4\n"
+                             "stiffness = 1.0e7\nfriction = 0.1\nradius = 0.3\nslip_velocity = 1.0e-3"}},
       .build = build};
   return d;
 }

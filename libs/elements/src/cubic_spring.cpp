@@ -58,7 +58,9 @@ const ElementDeclaration& cubic_spring_declaration() {
                      .meaning = "cubic stiffness (negative softens)"},
                 }),
                 .rules = {detail::dof_pair_rule()},
-                .probes = "force (N, on a)"},
+                .probes = "force (N, on a)",
+                .examples = {"dof = \"disk.x\"\nk3 = 1.0e12",
+                             "dofs = [\"disk.x\", \"casing.x\"]\nk3 = -1.0e10"}},
       .build = build};
   return d;
 }

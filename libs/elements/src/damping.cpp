@@ -158,7 +158,9 @@ const TableDeclaration& damping_declaration() {
                 .range = decl::non_negative(),
                 .constraint = "dense: models up to " + std::to_string(kModalDenseLimit) + " DOFs",
                 .meaning = "damping ratio of every mode, or ratios of the lowest modes in order"}},
-      .rules = {"rayleigh and modal may be given together (their C add)"}};
+      .rules = {"rayleigh and modal may be given together (their C add)"},
+      .examples = {"rayleigh = { alpha = 2.0, beta = 2.0e-5 }", "modal = [0.01, 0.02, 0.02]",
+                   "modal = 0.01"}};
   return d;
 }
 

@@ -69,7 +69,9 @@ const ElementDeclaration& dashpot_declaration() {
                      .range = decl::non_negative(),
                      .meaning = "damping coefficient"},
                 }),
-                .rules = {detail::dof_pair_rule()}},
+                .rules = {detail::dof_pair_rule()},
+                .examples = {"dof = \"disk.x\"\nc = 20.0",
+                             "dofs = [\"disk.y\", \"ground\"]\nc = 20.0"}},
       .build = build};
   return d;
 }

@@ -58,24 +58,43 @@ std::string constraint_text(const KeyDeclaration& k) {
   if (k.range) add(k.range->describe());
   if (!k.choices.empty()) {
     std::string c;
-    for (size_t i = 0; i < k.choices.size(); ++i) c += (i ? " \\| " : "") + k.choices[i];
+    for (size_t i = 0; i < k.choices.size(); ++i) c += (i ? " | " : "") + k.choices[i];
     add(c);
   }
   add(k.constraint);
   return out;
 }
 
-// A Markdown table cell: '|' escaped (choices are joined with an escaped bar already).
+// A Markdown table cell: '|' escaped.
 std::string cell(const std::string& s) {
   std::string out;
-  for (size_t i = 0; i < s.size(); ++i) {
-    if (s[i] == '|' && (i == 0 || s[i - 1] != '\\')) out += "\\|";
-    else out += s[i];
-  }
+  for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
   return out;
 }
 
 std::string code(const std::string& s) { return "`" + s + "`"; }
+
+std::string capitalised(std::string s) {
+  if (!s.empty() && s[0] >= 'a' && s[0] <= 'z') s[0] = static_cast<char>(s[0] - 'a' + 'A');
+  return s;
+}
+
+// What an example of `table` opens with: "[damping]" or "[[element]]\ntype = ...".
+std::string example_opening(const TableDeclaration& table) {
+  if (table.name.front() == '[') return table.name + "\n";
+  return "[[element]]\ntype = \"" + table.name + "\"\n";
+}
+
+// "`profile` / `profiles` entries (casing profile)", or "`rayleigh` entries".
+std::string nested_heading(const std::vector<std::string>& keys, const TableDeclaration& items,
+                           bool markdown) {
+  std::string out;
+  for (size_t i = 0; i < keys.size(); ++i)
+    out += (i ? " / " : "") + (markdown ? "`" + keys[i] + "`" : keys[i]);
+  out += " entries";
+  if (!(keys.size() == 1 && keys[0] == items.name)) out += " (" + items.name + ")";
+  return out;
+}
 
 // The nested tables of `table` (their declarations, first occurrence order) and
 // the keys that hold each.
@@ -98,16 +117,10 @@ std::vector<Nested> nested_of(const TableDeclaration& table) {
   return out;
 }
 
-std::string joined_keys(const std::vector<std::string>& keys) {
-  std::string out;
-  for (size_t i = 0; i < keys.size(); ++i) out += (i ? " / " : "") + code(keys[i]);
-  return out;
-}
-
 void markdown_table(std::ostringstream& out, const TableDeclaration& table, const std::string& heading,
                     int depth) {
   out << std::string(static_cast<size_t>(depth), '#') << " " << heading << "\n\n";
-  out << table.summary;
+  out << capitalised(table.summary);
   if (!table.header.empty()) out << " (`" << table.header << "`)";
   out << ".\n\n";
   out << "| key | type | default | unit | constraint | meaning |\n";
@@ -126,8 +139,14 @@ void markdown_table(std::ostringstream& out, const TableDeclaration& table, cons
     out << ".\n\n";
   }
   if (!table.probes.empty()) out << "Probes: " << table.probes << ".\n\n";
+  if (!table.examples.empty()) {
+    out << (table.examples.size() == 1 ? "Example:" : "Examples:") << "\n\n```toml\n";
+    for (size_t i = 0; i < table.examples.size(); ++i)
+      out << (i ? "\n" : "") << example_opening(table) << table.examples[i] << "\n";
+    out << "```\n\n";
+  }
   for (const auto& n : nested_of(table))
-    markdown_table(out, *n.items, joined_keys(n.keys) + " entries: " + n.items->name, depth + 1);
+    markdown_table(out, *n.items, nested_heading(n.keys, *n.items, true), depth + 1);
 }
 
 void text_table(std::ostringstream& out, const TableDeclaration& table, const std::string& title,
@@ -142,21 +161,18 @@ void text_table(std::ostringstream& out, const TableDeclaration& table, const st
         << kind_name(k.kind) << ", " << default_text(k.fallback);
     if (!k.unit.empty()) out << ", " << k.unit;
     const std::string c = constraint_text(k);
-    if (!c.empty()) {
-      std::string plain;
-      for (size_t i = 0; i < c.size(); ++i)
-        if (!(c[i] == '\\' && i + 1 < c.size() && c[i + 1] == '|')) plain += c[i];
-      out << "; " << plain;
-    }
+    if (!c.empty()) out << "; " << c;
     out << "\n" << indent << "  " << std::string(width + 2, ' ') << k.meaning << "\n";
   }
   for (const auto& r : table.rules) out << indent << "  rule: " << r << "\n";
   if (!table.probes.empty()) out << indent << "  probes: " << table.probes << "\n";
-  for (const auto& n : nested_of(table)) {
-    std::string keys;
-    for (size_t i = 0; i < n.keys.size(); ++i) keys += (i ? " / " : "") + n.keys[i];
-    text_table(out, *n.items, keys + " entries (" + n.items->name + ")", indent + "  ");
+  for (const auto& e : table.examples) {
+    out << indent << "  example:\n";
+    std::istringstream lines(example_opening(table) + e);
+    for (std::string line; std::getline(lines, line);) out << indent << "    " << line << "\n";
   }
+  for (const auto& n : nested_of(table))
+    text_table(out, *n.items, nested_heading(n.keys, *n.items, false), indent + "  ");
 }
 
 }  // namespace
@@ -174,7 +190,8 @@ std::string element_reference_markdown() {
   out << "Every `[[element]]` table has `type` = one of: ";
   const auto types = element_types();
   for (size_t i = 0; i < types.size(); ++i) out << (i ? ", " : "") << code(types[i]);
-  out << ".\n\n";
+  out << ". The examples name the nodes of a model with a rotor node `disk` (x, y, rx, ry), "
+         "a casing node `casing` (x, y) and ring nodes `c1` .. `c4` (x, y).\n\n";
   for (const auto* d : element_declarations()) out << table_markdown(d->table, 4);
   return out.str();
 }

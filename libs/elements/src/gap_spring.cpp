@@ -75,7 +75,9 @@ const ElementDeclaration& gap_spring_declaration() {
                      .meaning = "contact stiffness k"},
                 }),
                 .rules = {detail::dof_pair_rule()},
-                .probes = "force (N, on a), contact (0/1)"},
+                .probes = "force (N, on a), contact (0/1)",
+                .examples = {"dof = \"disk.x\"\ngap = 1.0e-4\nstiffness = 1.0e7",
+                             "dofs = [\"disk.y\", \"casing.y\"]\ngap = 2.0e-4\nstiffness = 5.0e6"}},
       .build = build};
   return d;
 }

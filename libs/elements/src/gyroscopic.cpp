@@ -86,7 +86,8 @@ const ElementDeclaration& gyroscopic_declaration() {
                           .unit = "kg m^2",
                           .range = decl::non_negative(),
                           .meaning = "the same as polar_inertia"}},
-                .rules = {"give either polar_inertia or ip"}},
+                .rules = {"give either polar_inertia or ip"},
+                .examples = {"node = \"disk\"\npolar_inertia = 0.6", "node = \"disk\"\nip = 0.6"}},
       .build = build};
   return d;
 }

@@ -83,7 +83,9 @@ const ElementDeclaration& harmonic_force_declaration() {
                           .fallback = decl::value(0.0),
                           .unit = "rad",
                           .range = decl::finite(),
-                          .meaning = "phase at theta = 0"}}},
+                          .meaning = "phase at theta = 0"}},
+                .examples = {"dof = \"disk.x\"\namplitude = 10.0",
+                             "dof = \"disk.y\"\namplitude = 10.0\norder = 2\nphase = 1.5708"}},
       .build = build};
   return d;
 }

@@ -95,7 +95,8 @@ const ElementDeclaration& table_force_declaration() {
                           .kind = KeyKind::number,
                           .fallback = decl::value(1.0),
                           .range = decl::finite(),
-                          .meaning = "factor on the tabulated force"}}},
+                          .meaning = "factor on the tabulated force"}},
+                .examples = {"dof = \"disk.x\"\nfile = \"force.csv\"\nscale = 2.0"}},
       .build = build};
   return d;
 }

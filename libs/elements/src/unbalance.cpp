@@ -80,7 +80,8 @@ const ElementDeclaration& unbalance_declaration() {
                           .fallback = decl::value(0.0),
                           .unit = "rad",
                           .range = decl::finite(),
-                          .meaning = "angle of the mass relative to theta"}}},
+                          .meaning = "angle of the mass relative to theta"}},
+                .examples = {"node = \"disk\"\nme = 2.0e-4\nphase = 0.5"}},
       .build = build};
   return d;
 }

@@ -124,6 +124,11 @@ struct TableDeclaration {
   std::vector<KeyDeclaration> keys{};
   std::vector<std::string> rules{};  // docs: rules between keys the builder checks
   std::string probes{};       // docs: the probe names (element types)
+  // Examples: the keys of a table as TOML lines (without `type`), shown in the
+  // docs and loaded by a test against a model with a rotor node `disk` (x, y,
+  // rx, ry), a casing node `casing` (x, y) and ring nodes `c1` .. `c4` (x, y);
+  // together they use every declared key (of the nested tables too).
+  std::vector<std::string> examples{};
 
   // The declaration of `key`, or null.
   const KeyDeclaration* find(std::string_view key) const;

@@ -22,7 +22,7 @@ inline constexpr std::uintmax_t kMaxTableFileBytes = std::uintmax_t(256)
                                                      << 20;  // CSV tables, DOF maps
 inline constexpr std::uintmax_t kMaxMatrixFileBytes = std::uintmax_t(4) << 30;  // .mtx, .pch, .op4
 // Largest matrix dimension (rows or columns) a matrix file may declare.
-inline constexpr long long kMaxMatrixDimension = 10'000'000;
+inline constexpr long long kMaxMatrixDimension = 1'000'000;
 
 // The limit in force for a kind: `limit`, or RUB_MAX_INPUT_MB when it is set.
 std::uintmax_t input_limit(std::uintmax_t limit);

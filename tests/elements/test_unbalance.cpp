@@ -1,14 +1,9 @@
-// External loads: unbalance against the rotating mass's acceleration, table force.
-#include "rub/elements/loads.hpp"
+// The unbalance load: minus the rotating mass times its acceleration; from a table.
+#include "rub/elements/unbalance.hpp"
 
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <string>
-
-#include <unistd.h>
 
 #include "element_test_support.hpp"
 #include "gradient_check.hpp"
@@ -48,32 +43,7 @@ TEST_CASE("unbalance: the force is minus the rotating mass times its acceleratio
   CHECK(r.ok(0.0));
 }
 
-TEST_CASE("table force: linear interpolation, held outside the table") {
-  const auto file = std::filesystem::temp_directory_path() /
-                    ("rub_test_force_" + std::to_string(getpid()) + ".csv");
-  std::ofstream(file) << "t,force\n0.0,0.0\n1.0,10.0\n3.0,-10.0\n";
-  Eigen::MatrixXd mm = Eigen::MatrixXd::Identity(2, 2);
-  const LinearModel model = model_of({"disk.x", "disk.y"}, mm, mm);
-  MapParams p("[element 4]", file.parent_path());
-  p.set("type", "table_force").set("dof", "disk.y").set("file", file.filename().string())
-      .set("scale", 2.0);
-  auto f = make_element(p, model);
-  REQUIRE(f->dofs()[0] == 1);
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(1), v = q;
-  CHECK(force_of(*f, step_at(-1.0, 0, 0), q, v)[0] == 0.0);
-  CHECK(force_of(*f, step_at(0.5, 0, 0), q, v)[0] == doctest::Approx(10.0));
-  CHECK(force_of(*f, step_at(2.0, 0, 0), q, v)[0] == doctest::Approx(0.0));
-  CHECK(force_of(*f, step_at(2.5, 0, 0), q, v)[0] == doctest::Approx(-10.0));
-  CHECK(force_of(*f, step_at(9.0, 0, 0), q, v)[0] == doctest::Approx(-20.0));
-  std::filesystem::remove(file);
-
-  MapParams missing("[element 4]", file.parent_path());
-  missing.set("type", "table_force").set("dof", "disk.y").set("file", "no_such_file.csv");
-  CHECK_THROWS_WITH_AS(make_element(missing, model), doctest::Contains("no_such_file.csv"),
-                       InputError);
-}
-
-TEST_CASE("unbalance and harmonic force from tables") {
+TEST_CASE("unbalance from a table: the force at speed, bad me named") {
   Eigen::MatrixXd mm = Eigen::MatrixXd::Identity(2, 2);
   const LinearModel model = model_of({"disk.x", "disk.y"}, mm, mm);
   MapParams p("[element 1]");
@@ -83,11 +53,6 @@ TEST_CASE("unbalance and harmonic force from tables") {
   const Eigen::VectorXd f = force_of(*u, step_at(0.0, 0.0, 100.0), q, q);
   CHECK(f[0] == doctest::Approx(5e-4 * 1e4));
   CHECK(f[1] == doctest::Approx(0.0));
-  MapParams h("[element 2]");
-  h.set("type", "harmonic_force").set("dof", "disk.x").set("amplitude", 0.18);
-  auto hf = make_element(h, model);
-  CHECK(force_of(*hf, step_at(0.0, 0.5, 1.0), q.head(1), q.head(1))[0] ==
-        doctest::Approx(0.18 * std::cos(0.5)));
   MapParams neg("[element 1]");
   neg.set("type", "unbalance").set("node", "disk").set("me", -1.0);
   CHECK_THROWS_WITH_AS(make_element(neg, model), doctest::Contains("[element 1] me = -1: must be >= 0"),
