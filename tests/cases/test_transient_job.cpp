@@ -234,6 +234,13 @@ TEST_CASE("an interrupted run restarts to the same result as an uninterrupted on
   double contacts = 0.0;
   for (const auto& row : ha.rows) contacts += row[ha.column("element.1:contact")];
   CHECK(contacts > 10.0);
+  // summary.json counts the gap spring's contact events as one point of element 1,
+  // the same after the restart as in the uninterrupted run.
+  const std::string per_point = "\"contact_events_per_point\": {\"element.1\": {\"contact\": " +
+                                std::to_string(r2.summary.contact_events) + "}}";
+  CHECK(r2.summary.contact_events > 10);
+  CHECK(slurp(a / "out/summary.json").find(per_point) != std::string::npos);
+  CHECK(slurp(b / "out/summary.json").find(per_point) != std::string::npos);
 }
 
 TEST_CASE("a seed point on the forced steady state stays on it; fft.csv gives its amplitude") {

@@ -166,3 +166,28 @@ TEST_CASE("centreline snub from a table: keys and errors") {
   CHECK_THROWS_WITH_AS(make_element(p, model), doctest::Contains("stator = \"casing\""),
                        InputError);
 }
+
+TEST_CASE("centreline snub: one contact point; the step hint is the time to close the gap") {
+  auto e = make_centreline_snub({.clearance = kC, .stiffness = kK, .friction = kMu});
+  const auto* points = dynamic_cast<const ContactPoints*>(e.get());
+  REQUIRE(points != nullptr);
+  REQUIRE(points->contact_points() == 1);
+  CHECK(points->contact_point_name(0) == "contact");
+  std::vector<unsigned char> state(1, 9);
+  const Eigen::VectorXd v = Eigen::Vector2d(0.1, 0.0);
+  for (double r : {0.5 * kC, kC, 1.01 * kC}) {
+    const Eigen::VectorXd q = at_radius(r, 0.3);
+    points->contact_states(step_at(0, 0, 100.0), q, v, nullptr, state);
+    CHECK(state[0] == (r > kC ? 1 : 0));
+  }
+  // Open at R = c/2 along x, closing at 0.1 m/s radially: the gap c/2 closes in
+  // c/2 / 0.1 s.
+  Step s = step_at(0.0, 0.0, 100.0);
+  s.to.t = 1e-4;  // last step 1e-4 s
+  const Eigen::VectorXd q = at_radius(0.5 * kC, 0.0);
+  CHECK(points->step_hint(s, q, v, nullptr) == doctest::Approx(0.5 * kC / 0.1));
+  // Moving away, or in contact, or the onset within a quarter of the last step: no wish.
+  CHECK(std::isinf(points->step_hint(s, q, -v, nullptr)));
+  CHECK(std::isinf(points->step_hint(s, at_radius(1.1 * kC, 0.0), v, nullptr)));
+  CHECK(std::isinf(points->step_hint(s, at_radius(kC - 2e-6, 0.0), v, nullptr)));  // 2e-5 s
+}

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <iostream>
 
 #include "checkpoint.hpp"
@@ -29,6 +30,26 @@ using detail::json_string;
 using detail::read_checkpoint;
 using detail::write_checkpoint;
 
+// "contact_events_per_point": {"element.3": {"blade1": 4, ...}, ...}: the marcher's
+// per-point counts under the case's element numbers (damping elements come first
+// in the marcher and have no contact points).
+std::string contact_counts_json(const Case& c, const MarcherSummary& s) {
+  std::string out = "{";
+  size_t element = SIZE_MAX;
+  for (const ContactCount& p : s.contact_points) {
+    if (p.element != element) {
+      out += element == SIZE_MAX ? "" : "}, ";
+      element = p.element;
+      out += json_string("element." + std::to_string(p.element - c.damping.size() + 1)) + ": {";
+    } else {
+      out += ", ";
+    }
+    out += json_string(p.point) + ": " + std::to_string(p.events);
+  }
+  out += element == SIZE_MAX ? "}" : "}}";
+  return out;
+}
+
 void write_summary(const Case& c, const MarcherSummary& s, double wall, long rows,
                    const std::filesystem::path& dir) {
   AtomicFile file(dir / "summary.json");
@@ -43,6 +64,7 @@ void write_summary(const Case& c, const MarcherSummary& s, double wall, long row
         << "  \"newton_iterations\": " << s.newton_iterations << ",\n"
         << "  \"factorizations\": " << s.factorizations << ",\n"
         << "  \"contact_events\": " << s.contact_events << ",\n"
+        << "  \"contact_events_per_point\": " << contact_counts_json(c, s) << ",\n"
         << "  \"t_end\": " << json_number(s.t_end) << ",\n"
         << "  \"duration\": " << json_number(c.duration) << ",\n"
         << "  \"history_rows\": " << rows << ",\n"

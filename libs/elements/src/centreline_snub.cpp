@@ -1,6 +1,7 @@
 #include "rub/elements/centreline_snub.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "element_support.hpp"
 #include "rub/elements/contact_kernel.hpp"
@@ -74,13 +75,20 @@ CentrelineSnub::Local CentrelineSnub::rotor_force(double omega, const Eigen::Vec
   return out;
 }
 
+void CentrelineSnub::relative(ConstVec q, ConstVec v, Eigen::Vector2d* d,
+                              Eigen::Vector2d* w) const {
+  *d = Eigen::Vector2d(q[0], q[1]);
+  *w = Eigen::Vector2d(v[0], v[1]);
+  if (n_ == 4) {
+    *d -= Eigen::Vector2d(q[2], q[3]);
+    *w -= Eigen::Vector2d(v[2], v[3]);
+  }
+}
+
 Status CentrelineSnub::evaluate(const Step& step, ConstVec q, ConstVec v, const History*,
                                 Vec force, Mat* dfdq, Mat* dfdv, History*) const {
-  Eigen::Vector2d d(q[0], q[1]), w(v[0], v[1]);
-  if (n_ == 4) {
-    d -= Eigen::Vector2d(q[2], q[3]);
-    w -= Eigen::Vector2d(v[2], v[3]);
-  }
+  Eigen::Vector2d d, w;
+  relative(q, v, &d, &w);
   Eigen::Vector2d f;
   Eigen::Matrix2d jd, jw;
   rotor_force(step.to.omega, d, w, &f, dfdq ? &jd : nullptr, dfdv ? &jw : nullptr);
@@ -107,17 +115,36 @@ std::vector<std::string> CentrelineSnub::probe_names() const {
 
 void CentrelineSnub::probe(const Step& step, ConstVec q, ConstVec v, const History*,
                            Vec values) const {
-  Eigen::Vector2d d(q[0], q[1]), w(v[0], v[1]);
-  if (n_ == 4) {
-    d -= Eigen::Vector2d(q[2], q[3]);
-    w -= Eigen::Vector2d(v[2], v[3]);
-  }
+  Eigen::Vector2d d, w;
+  relative(q, v, &d, &w);
   Eigen::Vector2d f;
   const Local l = rotor_force(step.to.omega, d, w, &f, nullptr, nullptr);
   values[0] = l.normal;
   values[1] = l.tangential;
   values[2] = l.incursion;
   values[3] = l.incursion > 0.0 ? 1.0 : 0.0;
+}
+
+void CentrelineSnub::contact_states(const Step&, ConstVec q, ConstVec v, const History*,
+                                    std::span<unsigned char> in_contact) const {
+  Eigen::Vector2d d, w;
+  relative(q, v, &d, &w);
+  in_contact[0] = d.norm() - c_ > 0.0 ? 1 : 0;
+}
+
+double CentrelineSnub::step_hint(const Step& step, ConstVec q, ConstVec v,
+                                 const History*) const {
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  Eigen::Vector2d d, w;
+  relative(q, v, &d, &w);
+  const double r = d.norm();
+  const double gap = c_ - r;
+  if (!(gap > 0.0) || !(r > 0.0)) return kNone;
+  const double closing = d.dot(w) / r;  // dR/dt
+  if (!(closing > 0.0)) return kNone;
+  const double time_to_contact = gap / closing;
+  const double last = step.to.t - step.from.t;
+  return time_to_contact >= 0.25 * last ? time_to_contact : kNone;
 }
 
 std::unique_ptr<Element> make_centreline_snub(const CentrelineSnubParams& p) {

@@ -11,6 +11,7 @@
 #include <cstdio>
 
 #include "condensed_newton.hpp"
+#include "contact_tracker.hpp"
 #include "linear_part.hpp"
 #include "rub/model/error.hpp"
 #include "scheme.hpp"
@@ -67,6 +68,7 @@ struct Marcher::Impl {
       e.jac.setZero(m, m);
     }
     solver = std::make_unique<detail::StepSolver>(*linear, slots);
+    contacts = std::make_unique<detail::ContactTracker>(slots);
     mass_ldlt.compute(model.mass());
     RUB_DEMAND(mass_ldlt.info() == Eigen::Success, "the mass matrix is not positive definite");
     const Index n = model.size();
@@ -119,7 +121,8 @@ struct Marcher::Impl {
     v = v0;
     reset_histories();
     err_vec.setZero(n);
-    steps = rejected = newton = factorizations = events = 0;
+    steps = rejected = newton = factorizations = 0;
+    contacts->reset_counts();
     wall = 0.0;
     init_status = Status::ok;
     init_message.clear();
@@ -148,6 +151,9 @@ struct Marcher::Impl {
       e.active_committed = e.active;
       e.peak_force = e.f.lpNorm<Eigen::Infinity>();
     }
+    contacts->judge(step);
+    contacts->commit(false);
+    controller.set_hint(contacts->step_hint(step));
     // The error weights' floor starts at the displacement the initial
     // acceleration gives over one longest step, so that a start from rest under
     // suddenly applied forces is not measured against zero.
@@ -168,7 +174,8 @@ struct Marcher::Impl {
     s.rejected_steps = rejected;
     s.newton_iterations = newton;
     s.factorizations = factorizations;
-    s.contact_events = events;
+    contacts->counts(&s.contact_points);
+    s.contact_events = contacts->total_events();
     s.t_end = t;
     s.wall_time_s = wall;
     return s;
@@ -191,7 +198,7 @@ struct Marcher::Impl {
                             const std::atomic<bool>* stop);
   // Commits the solved step; factor: the factorisation it used (null: full Newton),
   // input: the step's input.
-  void accept(const Step& step, double t_next, int new_events, bool quiet,
+  void accept(const Step& step, double t_next, bool quiet,
               const Eigen::VectorXd& q1, const Eigen::VectorXd& v1, const Eigen::VectorXd& a1,
               const detail::Factorization* factor, const detail::StepInput& input);
 
@@ -202,6 +209,7 @@ struct Marcher::Impl {
   std::vector<ElementSlot> slots;
   std::unique_ptr<detail::LinearPart> linear;
   std::unique_ptr<detail::StepSolver> solver;
+  std::unique_ptr<detail::ContactTracker> contacts;
   detail::FactorCache cache;
   detail::StepController controller;
   Eigen::SimplicialLDLT<SparseMatrix> mass_ldlt;
@@ -212,13 +220,13 @@ struct Marcher::Impl {
   Eigen::VectorXd l_c, f_c, g_c, p_next;  // committed L_n, F_n, B-space g; loads at n+1
   Eigen::VectorXd q1, v1, a1, err_vec, e_trial;  // err_vec: estimate of the last accepted step
   double peak_q = 0.0;
-  long steps = 0, rejected = 0, newton = 0, factorizations = 0, events = 0;
+  long steps = 0, rejected = 0, newton = 0, factorizations = 0;
   double wall = 0.0;
   Status init_status = Status::ok;
   std::string init_message;
 };
 
-void Marcher::Impl::accept(const Step& step, double t_next, int new_events, bool quiet,
+void Marcher::Impl::accept(const Step& step, double t_next, bool quiet,
                            const Eigen::VectorXd& qn, const Eigen::VectorXd& vn,
                            const Eigen::VectorXd& an, const detail::Factorization* factor,
                            const detail::StepInput& input) {
@@ -244,8 +252,9 @@ void Marcher::Impl::accept(const Step& step, double t_next, int new_events, bool
   g_c = solver->g();
   peak_q = std::max(peak_q, q.lpNorm<Eigen::Infinity>());
   ++steps;
-  events += new_events;
+  contacts->commit(true);
   controller.on_accept(t_next, quiet);
+  controller.set_hint(contacts->step_hint(step));
   t = t_next;
   instant = step.to;
 }
@@ -313,11 +322,10 @@ MarcherSummary Marcher::Impl::advance_to(double t_end, const StepObserver& on_st
     const double ca = 1.0 / (coef.beta * h * h);
     a1 = ca * (x - solver->qa());
     v1 = v + h * ((1.0 - coef.gamma) * a + coef.gamma * a1);
-    int new_events = 0;
+    const int new_events = contacts->judge(step);
     bool force_jump = false;
     for (const ElementSlot& e : slots) {
       if (e.kind != SlotKind::nonlinear || e.traits.smooth) continue;
-      if (e.active != e.active_committed) ++new_events;
       if (opt.force_change > 0.0 && e.peak_force > 0.0 &&
           (e.f - e.f_committed).lpNorm<Eigen::Infinity>() > opt.force_change * e.peak_force)
         force_jump = true;
@@ -353,7 +361,7 @@ MarcherSummary Marcher::Impl::advance_to(double t_end, const StepObserver& on_st
     q1 = x;
     err_vec.swap(e_trial);
     const Instant from = instant;
-    accept(step, t_next, new_events, quiet, q1, v1, a1, factor, in);
+    accept(step, t_next, quiet, q1, v1, a1, factor, in);
     if (on_step) on_step(MarchPoint{from, &q_prev, &v_prev, &a_prev}, MarchPoint{instant, &q, &v, &a});
     if (stop && stop->load()) return finish("interrupted", "stopped at t = " + seconds(t));
   }
@@ -389,7 +397,7 @@ const History* Marcher::history(size_t element) const {
 }
 
 namespace {
-constexpr double kCheckpointVersion = 1.0;
+constexpr double kCheckpointVersion = 2.0;
 void put(std::vector<double>& out, const Eigen::VectorXd& x) {
   out.insert(out.end(), x.data(), x.data() + x.size());
 }
@@ -406,9 +414,10 @@ std::vector<double> Marcher::save() const {
   for (const Eigen::VectorXd* x : {&m.q, &m.v, &m.a, &m.l_c, &m.f_c, &m.g_c}) put(out, *x);
   out.insert(out.end(), {m.peak_q, m.linear->omega_ref(), static_cast<double>(m.steps),
                          static_cast<double>(m.rejected), static_cast<double>(m.newton),
-                         static_cast<double>(m.factorizations), static_cast<double>(m.events),
-                         m.wall});
+                         static_cast<double>(m.factorizations), m.wall});
   m.controller.save(&out);
+  out.push_back(static_cast<double>(m.contacts->size()));
+  m.contacts->save(&out);
   std::vector<double> h;
   for (const ElementSlot& e : m.slots) {
     out.push_back(e.active_committed ? 1.0 : 0.0);
@@ -450,11 +459,17 @@ void Marcher::restore(std::span<const double> s) {
   m.rejected = static_cast<long>(take());
   m.newton = static_cast<long>(take());
   m.factorizations = static_cast<long>(take());
-  m.events = static_cast<long>(take());
   m.wall = take();
-  if (k + 4 > s.size()) throw InputError("checkpoint: truncated");
+  const size_t nc = detail::StepController::kSavedSize;
+  if (k + nc > s.size()) throw InputError("checkpoint: truncated");
   m.controller.load(s.data() + k);
-  k += 4;
+  k += nc;
+  if (take() != static_cast<double>(m.contacts->size()))
+    throw InputError("checkpoint: written for another set of contact points");
+  const size_t np = 2 * static_cast<size_t>(m.contacts->size());
+  if (k + np > s.size()) throw InputError("checkpoint: truncated");
+  m.contacts->load(s.data() + k);
+  k += np;
   m.reset_histories();
   for (ElementSlot& e : m.slots) {
     e.active_committed = take() != 0.0;

@@ -25,14 +25,21 @@ void StepController::reset(double t0) {
   grid_ = 0.0;
   quiet_ = 0;
   level_ = 0;
+  hint_level_ = 0;
   if (o_.adaptive) {
     const double dt0 = o_.dt_initial > 0.0 ? o_.dt_initial : o_.dt_max / 16.0;
     while (step_at(level_) > dt0 * (1.0 + 1e-12) && level_ < max_level_) ++level_;
   }
 }
 
+void StepController::set_hint(double hint) {
+  hint_level_ = 0;
+  if (!o_.adaptive || !(hint < o_.dt_max)) return;
+  while (hint_level_ < max_level_ && step_at(hint_level_) > hint * (1.0 + 1e-12)) ++hint_level_;
+}
+
 double StepController::propose(double t, double t_end, double* t_next) const {
-  const double h = step_at(level_);
+  const double h = step_at(o_.adaptive ? std::max(level_, hint_level_) : level_);
   double next = t + h;
   if (!o_.adaptive) {
     const double grid_next = t0_ + (grid_ + 1.0) * o_.dt_max;
@@ -54,12 +61,14 @@ double StepController::propose(double t, double t_end, double* t_next) const {
 
 bool StepController::on_failure() {
   quiet_ = 0;
+  level_ = std::max(level_, hint_level_);
   ++level_;
   return level_ <= max_level_;
 }
 
 bool StepController::on_rejection(Limit why, double err) {
   quiet_ = 0;
+  level_ = std::max(level_, hint_level_);
   switch (why) {
     case Limit::error: {
       const double levels = std::ceil(std::log2(std::cbrt(2.0 * err)));
@@ -95,17 +104,20 @@ void StepController::save(std::vector<double>* out) const {
   out->push_back(quiet_);
   out->push_back(grid_);
   out->push_back(t0_);
+  out->push_back(hint_level_);
 }
 
 void StepController::load(const double* in) {
   // A checkpoint is outside input: a damaged one must not give a step off the ladder.
   if (!(in[0] >= 0.0 && in[0] <= max_level_ && in[0] == std::floor(in[0])) ||
-      !(in[1] >= 0.0 && in[1] <= 1e9) || !(in[2] >= 0.0 && in[2] <= 1e18) || !std::isfinite(in[3]))
+      !(in[1] >= 0.0 && in[1] <= 1e9) || !(in[2] >= 0.0 && in[2] <= 1e18) || !std::isfinite(in[3]) ||
+      !(in[4] >= 0.0 && in[4] <= max_level_ && in[4] == std::floor(in[4])))
     throw InputError("checkpoint: the step controller's state is out of range");
   level_ = static_cast<int>(in[0]);
   quiet_ = static_cast<int>(in[1]);
   grid_ = in[2];
   t0_ = in[3];
+  hint_level_ = static_cast<int>(in[4]);
 }
 
 }  // namespace rub::detail

@@ -11,7 +11,9 @@
 // force_change times its peak force so far (else the step is halved): contact
 // onsets and releases are thereby located to within dt_event. After
 // quiet_steps accepted steps with err <= 1/16 and no contact event the step
-// doubles. A step below dt_min is a step collapse.
+// doubles. A step below dt_min is a step collapse. An element's step hint caps
+// the proposals at the deepest ladder step it allows (the error control's own
+// level is kept; a rejection goes down from the level actually tried).
 // Fixed (adaptive = false): steps of dt_max on the grid t0 + k dt_max; a failed
 // step is redone as halves (recursively) that land on the same grid points.
 // propose() is pure; on_*() update the controller's memory.
@@ -36,12 +38,19 @@ class StepController {
   // An accepted step (t_next as proposed); quiet: err <= 1/16 and no contact event.
   void on_accept(double t_next, bool quiet);
 
+  // The elements' wish for the next step (ContactPoints::step_hint, s; +infinity:
+  // none): adaptive proposals stay at or below it (on the ladder) until the next
+  // call. Ignored with fixed steps.
+  void set_hint(double hint);
+
   // Whether a step of length h may contain a contact event.
   bool event_allowed(double h) const { return h <= dt_event_ * (1.0 + 1e-12); }
   double dt_event() const { return dt_event_; }
   int level() const { return level_; }
 
-  // Checkpoint state (4 numbers); load() throws InputError for numbers no save() gives.
+  // Checkpoint state (kSavedSize numbers); load() throws InputError for numbers no
+  // save() gives.
+  static constexpr size_t kSavedSize = 5;
   void save(std::vector<double>* out) const;
   void load(const double* in);
 
@@ -52,6 +61,7 @@ class StepController {
   int max_level_;    // deepest level with h >= dt_min
   int event_level_;  // shallowest level with h <= dt_event
   int level_ = 0;
+  int hint_level_ = 0;  // shallowest level the hint allows
   int quiet_ = 0;
   double grid_ = 0.0;  // fixed step: index of the last grid point reached
   double t0_ = 0.0;

@@ -17,6 +17,11 @@
 // The force is continuous (C0) at R = c and smooth on each side; Jacobians are
 // exact on each side. Probes: normal_force (N, >= 0), friction_force (N, along
 // -t on the rotor), incursion (R_i, m, negative when open), contact (0/1).
+// ContactPoints: one point, "contact" (R_i > 0). Its step hint is the time the
+// gap takes to close at the current approach speed, R_gap / (-dR_gap/dt), when
+// the snub is open and closing and that time is at least a quarter of the last
+// step (so the marcher ends a step near the onset instead of stepping over it
+// and rejecting); otherwise no wish.
 
 #include <array>
 #include <memory>
@@ -24,6 +29,7 @@
 #include <string>
 
 #include "rub/elements/contact_kernel.hpp"
+#include "rub/elements/contact_points.hpp"
 #include "rub/elements/element.hpp"
 
 namespace rub {
@@ -39,7 +45,7 @@ struct CentrelineSnubParams {
   std::string where{};
 };
 
-class CentrelineSnub final : public Element {
+class CentrelineSnub final : public Element, public ContactPoints {
  public:
   explicit CentrelineSnub(const CentrelineSnubParams& p);
   std::span<const Index> dofs() const override { return {dofs_.data(), n_}; }
@@ -51,7 +57,16 @@ class CentrelineSnub final : public Element {
              Vec values) const override;
   std::string describe() const override { return description_; }
 
+  int contact_points() const override { return 1; }
+  std::string contact_point_name(int) const override { return "contact"; }
+  void contact_states(const Step& step, ConstVec q, ConstVec v, const History* committed,
+                      std::span<unsigned char> in_contact) const override;
+  double step_hint(const Step& step, ConstVec q, ConstVec v,
+                   const History* committed) const override;
+
  private:
+  // Relative displacement and velocity of rotor and stator.
+  void relative(ConstVec q, ConstVec v, Eigen::Vector2d* d, Eigen::Vector2d* w) const;
   struct Local {
     double incursion = 0.0, normal = 0.0, tangential = 0.0;
   };

@@ -72,7 +72,7 @@ struct MarcherOptions {
   // motion the initial acceleration gives over one longest step);
   // max_norm_error = true: the largest such ratio instead (stricter).
   bool max_norm_error = false;
-  double dt_event = 0.0;     // s: a step in which a non-smooth element opens or closes must
+  double dt_event = 0.0;     // s: a step in which a contact point opens or closes must
                              // be <= dt_event (0: dt_max / 8)
   double force_change = 0.5;  // within a step > dt_event a non-smooth element's force may
                               // change by at most this fraction of its peak so far (0: off)
@@ -81,6 +81,14 @@ struct MarcherOptions {
   int cache_size = 6;           // factorisations kept (least recently used dropped)
   Index dense_limit = 200;      // models up to this size use dense factorisations
   void validate() const;     // throws InputError naming the [timedomain] key
+};
+
+// Contact events of one contact point over the accepted steps (see MarcherSummary).
+struct ContactCount {
+  size_t element = 0;  // index into the marcher's `elements`
+  std::string point;   // ContactPoints::contact_point_name ("blade3"), "contact" for an
+                       // element without the capability
+  long events = 0;     // openings plus closings
 };
 
 struct MarcherSummary {
@@ -92,7 +100,11 @@ struct MarcherSummary {
   long rejected_steps = 0;
   long newton_iterations = 0;
   long factorizations = 0;
-  long contact_events = 0;  // non-smooth elements opening or closing, over accepted steps
+  // Contact points opening or closing, over accepted steps: every point of an
+  // element with the ContactPoints capability (a blade of an annular snub), one
+  // point per other non-smooth element. contact_events is their sum.
+  long contact_events = 0;
+  std::vector<ContactCount> contact_points;
   double t_end = 0.0;
   double wall_time_s = 0.0;
   bool ok() const { return status == "ok"; }
