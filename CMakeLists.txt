@@ -46,6 +46,7 @@ add_subdirectory(libs/cases)
 add_subdirectory(apps/rubtm)
 add_subdirectory(apps/rubhb)
 add_subdirectory(apps/rubcms)
+add_subdirectory(apps/rubstudy)
 
 if(RUB_BUILD_TESTS)
   enable_testing()
