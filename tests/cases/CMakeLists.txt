@@ -47,3 +47,6 @@ if(RUB_SANITIZE)
   target_compile_definitions(test_resource_bounds PRIVATE RUB_SANITIZED=1)
 endif()
 add_dependencies(test_resource_bounds rubtm rubhb)
+
+# Studies (issue 14): study files, metrics, runs, resume, shards, threshold search.
+rub_add_test(test_study SOURCES test_study.cpp LIBS rub::cases TIMEOUT 300)

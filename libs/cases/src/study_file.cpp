@@ -326,6 +326,7 @@ Study read_study_text(const std::string& text, const std::filesystem::path& file
   if (program != "rubtm" && program != "rubhb")
     throw top.error("program", "expected \"rubtm\" or \"rubhb\"");
   s.program = program == "rubtm" ? StudyProgram::rubtm : StudyProgram::rubhb;
+  top.allow("output");
   if (!output.empty()) s.output = std::filesystem::absolute(output).lexically_normal();
   else if (top.has("output")) s.output = std::filesystem::absolute(top.path("output")).lexically_normal();
   else s.output = (ctx.base / "out" / file.stem()).lexically_normal();
@@ -337,8 +338,6 @@ Study read_study_text(const std::string& text, const std::filesystem::path& file
   if (top.has("grid")) read_grid(top.child("grid"), ctx, &s);
   else if (top.has("list")) read_list(top.child("list"), ctx, &s);
   else if (top.has("sample")) read_sample(top.child("sample"), ctx, &s);
-  if (top.has("list")) top.child("list").check_unknown();
-  if (top.has("sample")) top.child("sample").check_unknown();
   read_metrics(top, &s);
   read_threshold(top, ctx, &s);
   top.check_unknown();

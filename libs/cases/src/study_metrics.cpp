@@ -168,7 +168,11 @@ double evaluate(const MetricSpec& m, const std::filesystem::path& dir, bool tran
   if (!read_table(file, {x, m.channel}, &t) || t.rows() == 0) return kNaN;
   const auto& xs = t.columns[0];
   const auto& ys = t.columns[1];
-  if (m.kind == "final") return ys.back();
+  if (m.kind == "final") {
+    for (size_t i = ys.size(); i-- > 0;)
+      if (!std::isnan(ys[i])) return ys[i];
+    return kNaN;
+  }
   double best = kNaN, at = kNaN;
   for (size_t i = 0; i < ys.size(); ++i) {
     if (m.kind == "max" && transient && xs[i] < m.after) continue;

@@ -156,10 +156,6 @@ std::vector<ThresholdResult> find_thresholds(const Study& s, const std::string& 
   if (!s.threshold.present)
     throw InputError(s.file.string() + ": --find-threshold " + key +
                      ": the study has no [threshold] table (range, tolerance, metric, above/below)");
-  for (const auto& k : s.keys)
-    if (k == key)
-      throw InputError(s.file.string() + ": --find-threshold " + key +
-                       ": the key is also a study parameter; remove it from the design");
   std::vector<ThresholdResult> all;
   if (s.designs.empty()) {
     all.push_back(Search(s, key, nullptr, options).run());

@@ -10,6 +10,7 @@
 // deterministic). With [[design]] tables, each design (its `set` on top of the
 // study's) is searched and the designs are ranked by their thresholds
 // (`better` = "higher" or "lower"): the paper's rub-tolerance comparison.
+// The study's [grid], [list] or [sample] cases are not run by the search.
 // Writes <output>/threshold.csv (every probe) and <output>/thresholds.csv (one
 // row per design: threshold, bracket, probes, rank).
 
