@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Installs the Debian packages that rub's build, tests and plots need.
+# Installs the Debian packages that rub's build, tests and plots need (GNU parallel:
+# the rubstudy recipe and its test; slurm-wlm and munge, for the `cluster` test only,
+# are installed by tests/cluster/test_study_slurm.sh itself).
 # Idempotent: packages already present are skipped; runs apt-get update only
 # when something is missing. Run as root (or through sudo) on Debian 12.
 set -euo pipefail

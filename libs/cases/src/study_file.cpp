@@ -187,8 +187,8 @@ void read_metrics(const TomlParams& top, Study* s) {
   for (const TomlParams& m : top.children("metric")) {
     MetricSpec spec;
     spec.name = m.string("name");
-    if (spec.name.empty() || spec.name.find_first_of(",\"\n") != std::string::npos)
-      throw m.error("name", "expected a non-empty name without commas or quotes");
+    if (spec.name.empty() || spec.name.find_first_of(",\".\n") != std::string::npos)
+      throw m.error("name", "expected a non-empty name without commas, quotes or dots");
     for (const auto& other : s->metrics)
       if (other.name == spec.name) throw m.error("name", "two metrics have this name");
     for (const auto& k : s->keys)
