@@ -18,6 +18,7 @@ namespace rub {
   RUB_ELEMENT(gyroscopic)              \
   RUB_ELEMENT(harmonic_force)          \
   RUB_ELEMENT(table_force)             \
+  RUB_ELEMENT(tip_contact)             \
   RUB_ELEMENT(unbalance)
 
 #define RUB_DECLARE_ELEMENT(type) const ElementDeclaration& type##_declaration();
