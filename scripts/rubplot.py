@@ -14,6 +14,9 @@ It reads what it finds in OUTDIR (results contract v1, see ../shared/DESIGN.md):
                                  solid, unstable dashed; turning points marked
                                  from summary.json when present)
   wear.csv      -> wear.png     (liner wear map: depth worn against angle)
+  contacts.csv  -> contacts.png (contacts per revolution against time, per element,
+                                 and the contact points that touched: the paper's
+                                 Fig 13, secondary rubs when contacts exceed points)
 and writes the PNGs into PLOTDIR (default OUTDIR/plots). Only the standard
 library and Debian's python3-matplotlib are used.
 
@@ -221,6 +224,31 @@ def plot_wear(outdir, plotdir, title):
     return [path]
 
 
+def plot_contacts(outdir, plotdir, title):
+    header, cols = read_csv(os.path.join(outdir, "contacts.csv"))
+    if "contacts" not in header:
+        return []
+    fig, ax = plt.subplots(figsize=(9, 4))
+    elements = sorted(set(int(e) for e in cols["element"]))
+    for i, el in enumerate(elements):
+        rows = [k for k, e in enumerate(cols["element"]) if int(e) == el]
+        t = [0.5 * (cols["t_start"][k] + cols["t_end"][k]) for k in rows]
+        ax.step(t, [cols["contacts"][k] for k in rows], where="mid", color=f"C{i}", lw=1.0,
+                label=f"element {el}: contacts")
+        ax.step(t, [cols["points"][k] for k in rows], where="mid", color=f"C{i}", lw=0.8,
+                ls="--", label=f"element {el}: points touching")
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("per revolution")
+    ax.set_title(title or "contacts per revolution")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    path = os.path.join(plotdir, "contacts.png")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return [path]
+
+
 def overlay(args):
     header, cols = read_csv(os.path.join(args.overlay_frf, "frf.csv"))
     label = args.channel or (frf_channels(header) or [""])[0]
@@ -272,6 +300,7 @@ def main(argv):
     made += plot_fft(args.outdir, plotdir, channels, args.title, marks)
     made += plot_frf(args.outdir, plotdir, channels, args.title)
     made += plot_wear(args.outdir, plotdir, args.title)
+    made += plot_contacts(args.outdir, plotdir, args.title)
     if not made:
         print(f"rubplot: nothing to plot in {args.outdir}", file=sys.stderr)
         return 1

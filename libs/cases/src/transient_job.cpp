@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "checkpoint.hpp"
+#include "contacts_writer.hpp"
 #include "history_writer.hpp"
 #include "json.hpp"
 #include "rub/cases/fft.hpp"
@@ -119,6 +120,7 @@ TransientJobResult run_transient_job(const Case& c, const TransientJobOptions& o
 
   Marcher marcher(*c.model, c.all_elements(), *c.schedule, c.timedomain);
   detail::HistoryWriter history(c, dir / "history.csv");
+  detail::ContactsWriter contacts(c, dir / "contacts.csv");
 
   double wall_before = 0.0;
   if (options.restart) {
@@ -133,6 +135,7 @@ TransientJobResult run_transient_job(const Case& c, const TransientJobOptions& o
       throw InputError(file.string() + ": its time " + std::to_string(marcher.time()) +
                        " s lies outside the run");
     history.resume(ck.next_row, ck.bytes);
+    contacts.resume(dir / "contacts.state", marcher.time());
     wall_before = ck.wall;
   } else {
     Eigen::VectorXd q0 = c.q0, v0 = c.v0;
@@ -145,14 +148,17 @@ TransientJobResult run_transient_job(const Case& c, const TransientJobOptions& o
                   << " rad/s but the case's speed at t = 0 is " << omega0 << " rad/s\n";
     }
     std::filesystem::remove(dir / "checkpoint.bin");
+    std::filesystem::remove(dir / "contacts.state");
     write_resolved_case(c, dir);
     marcher.set_state(0.0, q0, v0);
     history.start(q0, v0, marcher);
+    contacts.start(q0, v0, marcher);
     // A checkpoint at t = 0 too, so that a run killed before its first one restarts.
     Checkpoint ck;
     ck.bytes = history.flush();
     ck.next_row = history.next_row();
     ck.state = marcher.save();
+    contacts.checkpoint(dir / "contacts.state", marcher.time());
     write_checkpoint(dir, ck);
   }
 
@@ -168,6 +174,7 @@ TransientJobResult run_transient_job(const Case& c, const TransientJobOptions& o
   long steps_here = 0;
   const Marcher::StepObserver observer = [&](const MarchPoint& from, const MarchPoint& to) {
     history.on_step(from, to, marcher);
+    contacts.on_step(from, to, marcher);
     ++steps_here;
     progress.update(to.instant.t, steps_here);
     if (options.on_step) options.on_step(to.instant.t);
@@ -187,6 +194,7 @@ TransientJobResult run_transient_job(const Case& c, const TransientJobOptions& o
     ck.wall = wall_before + seconds_since(t_start);
     if (summary.status == "ok" || summary.status == "interrupted") {
       ck.state = marcher.save();
+      contacts.checkpoint(dir / "contacts.state", marcher.time());
       write_checkpoint(dir, ck);
     }
     if (!summary.ok()) break;
@@ -200,6 +208,7 @@ TransientJobResult run_transient_job(const Case& c, const TransientJobOptions& o
     summary = marcher.advance_to(marcher.time(), observer, options.stop);  // the counters so far
   progress.finish();
   history.flush();
+  contacts.finish();
   summary.t_end = marcher.time();
   const double wall = wall_before + seconds_since(t_start);
   summary.wall_time_s = wall;
