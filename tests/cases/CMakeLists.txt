@@ -53,3 +53,7 @@ rub_add_test(test_study SOURCES test_study.cpp LIBS rub::cases TIMEOUT 300)
 
 # contacts.csv (the contacts-per-revolution writer of the transient job).
 rub_add_test(test_contacts_writer SOURCES test_contacts_writer.cpp LIBS rub::cases)
+# wear.csv and the liner summary through the transient job (includes the private
+# wear writer header).
+rub_add_test(test_wear_writer SOURCES test_wear_writer.cpp LIBS rub::cases)
+target_include_directories(test_wear_writer PRIVATE ${PROJECT_SOURCE_DIR}/libs/cases/src)

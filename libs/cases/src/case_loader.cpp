@@ -132,6 +132,8 @@ void bind_output(const TomlParams& out, const std::string& stem, Case* c) {
   const double every = c->duration > 0.0 ? c->duration / 10.0 : 1.0;
   c->output.checkpoint_interval = out.number_or("checkpoint_interval", every);
   if (!(c->output.checkpoint_interval > 0.0)) throw out.error("checkpoint_interval", "must be > 0");
+  c->output.wear_interval = out.number_or("wear_interval", 0.0);
+  if (!(c->output.wear_interval >= 0.0)) throw out.error("wear_interval", "must be >= 0");
 }
 
 Case build_case(toml::table& root, CaseContext& ctx, const std::filesystem::path& file,

@@ -15,6 +15,7 @@
 #include "rub/cases/point_file.hpp"
 #include "rub/cases/version.hpp"
 #include "rub/model/error.hpp"
+#include "wear_writer.hpp"
 
 namespace rub {
 namespace {
@@ -52,7 +53,7 @@ std::string contact_counts_json(const Case& c, const MarcherSummary& s) {
 }
 
 void write_summary(const Case& c, const MarcherSummary& s, double wall, long rows,
-                   const std::filesystem::path& dir) {
+                   const std::filesystem::path& dir, const std::string& liners = "") {
   AtomicFile file(dir / "summary.json");
   {
     std::ostream& out = file.stream();
@@ -73,7 +74,7 @@ void write_summary(const Case& c, const MarcherSummary& s, double wall, long row
         << "  \"case_file\": "
         << json_string(std::filesystem::absolute(c.file).lexically_normal().string()) << ",\n"
         << "  \"program\": \"rubtm\",\n"
-        << "  \"version\": " << json_string(version_string()) << "\n"
+        << "  \"version\": " << json_string(version_string()) << liners << "\n"
         << "}\n";
   }
   file.commit();
@@ -121,6 +122,7 @@ TransientJobResult run_transient_job(const Case& c, const TransientJobOptions& o
   Marcher marcher(*c.model, c.all_elements(), *c.schedule, c.timedomain);
   detail::HistoryWriter history(c, dir / "history.csv");
   detail::ContactsWriter contacts(c, dir / "contacts.csv");
+  detail::WearWriter wear(c, dir / "wear.csv");
 
   double wall_before = 0.0;
   if (options.restart) {
@@ -136,6 +138,7 @@ TransientJobResult run_transient_job(const Case& c, const TransientJobOptions& o
                        " s lies outside the run");
     history.resume(ck.next_row, ck.bytes);
     contacts.resume(dir / "contacts.state", marcher.time());
+    wear.resume(marcher.time());
     wall_before = ck.wall;
   } else {
     Eigen::VectorXd q0 = c.q0, v0 = c.v0;
@@ -153,6 +156,7 @@ TransientJobResult run_transient_job(const Case& c, const TransientJobOptions& o
     marcher.set_state(0.0, q0, v0);
     history.start(q0, v0, marcher);
     contacts.start(q0, v0, marcher);
+    wear.start(marcher);
     // A checkpoint at t = 0 too, so that a run killed before its first one restarts.
     Checkpoint ck;
     ck.bytes = history.flush();
@@ -175,6 +179,7 @@ TransientJobResult run_transient_job(const Case& c, const TransientJobOptions& o
   const Marcher::StepObserver observer = [&](const MarchPoint& from, const MarchPoint& to) {
     history.on_step(from, to, marcher);
     contacts.on_step(from, to, marcher);
+    wear.on_step(to.instant.t, marcher);
     ++steps_here;
     progress.update(to.instant.t, steps_here);
     if (options.on_step) options.on_step(to.instant.t);
@@ -193,6 +198,7 @@ TransientJobResult run_transient_job(const Case& c, const TransientJobOptions& o
     ck.next_row = history.next_row();
     ck.wall = wall_before + seconds_since(t_start);
     if (summary.status == "ok" || summary.status == "interrupted") {
+      wear.write(marcher.time(), marcher, false);
       ck.state = marcher.save();
       contacts.checkpoint(dir / "contacts.state", marcher.time());
       write_checkpoint(dir, ck);
@@ -216,7 +222,8 @@ TransientJobResult run_transient_job(const Case& c, const TransientJobOptions& o
     write_fft_file(dir / "history.csv", dir / "fft.csv", c.output.fft_channels,
                    c.output.fft_start, c.output.fft_end > 0.0 ? c.output.fft_end : c.duration,
                    c.output.fft_window == "hann");
-  write_summary(c, summary, wall, history.rows_written(), dir);
+  wear.write(marcher.time(), marcher, true);
+  write_summary(c, summary, wall, history.rows_written(), dir, wear.summary_json(marcher));
 
   TransientJobResult result;
   result.summary = summary;

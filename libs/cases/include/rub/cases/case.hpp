@@ -46,6 +46,7 @@ struct OutputSettings {
   double fft_end = 0.0;            // s (resolved: the duration when not given)
   std::string fft_window = "hann"; // hann | none
   double checkpoint_interval = 0.0;  // s of simulated time between checkpoints
+  double wear_interval = 0.0;        // s between wear.csv snapshots (0: the end state only)
 };
 
 struct Case {
