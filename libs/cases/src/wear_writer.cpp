@@ -50,7 +50,8 @@ WearWriter::WearWriter(const Case& c, std::filesystem::path file)
   }
 }
 
-void WearWriter::snapshot(double t, const Marcher& marcher, std::string* out) const {
+template <class F>
+void WearWriter::for_each_track(const Marcher& marcher, F&& f) const {
   std::vector<double> map;
   for (const Liner& l : liners_) {
     const History* h = marcher.history(l.marcher_index);
@@ -59,19 +60,26 @@ void WearWriter::snapshot(double t, const Marcher& marcher, std::string* out) co
       const LinerTrack& track = l.wear->wear_track(k);
       map.assign(static_cast<std::size_t>(track.cells()), 0.0);
       l.wear->wear_map(*h, k, map);
-      for (int j = 0; j < track.cells(); ++j) {
-        append_number(out, t);
-        out->push_back(',');
-        out->append(std::to_string(l.number)).push_back(',');
-        out->append(track.params().name).push_back(',');
-        out->append(std::to_string(j)).push_back(',');
-        append_number(out, track.cell_angle(j));
-        out->push_back(',');
-        append_number(out, map[static_cast<std::size_t>(j)]);
-        out->push_back('\n');
-      }
+      f(l, *h, k, track, map);
     }
   }
+}
+
+void WearWriter::snapshot(double t, const Marcher& marcher, std::string* out) const {
+  for_each_track(marcher, [&](const Liner& l, const History&, int, const LinerTrack& track,
+                              const std::vector<double>& map) {
+    for (int j = 0; j < track.cells(); ++j) {
+      append_number(out, t);
+      out->push_back(',');
+      out->append(std::to_string(l.number)).push_back(',');
+      out->append(track.params().name).push_back(',');
+      out->append(std::to_string(j)).push_back(',');
+      append_number(out, track.cell_angle(j));
+      out->push_back(',');
+      append_number(out, map[static_cast<std::size_t>(j)]);
+      out->push_back('\n');
+    }
+  });
 }
 
 void WearWriter::start(const Marcher& marcher) {
@@ -132,28 +140,21 @@ std::string WearWriter::summary_json(const Marcher& marcher) const {
   if (!active()) return "";
   std::string out = ",\n  \"liners\": [";
   bool first = true;
-  std::vector<double> map;
-  for (const Liner& l : liners_) {
-    const History* h = marcher.history(l.marcher_index);
-    if (!h) continue;
-    for (int k = 0; k < l.wear->wear_tracks(); ++k) {
-      const LinerTrack& track = l.wear->wear_track(k);
-      map.assign(static_cast<std::size_t>(track.cells()), 0.0);
-      l.wear->wear_map(*h, k, map);
-      const double volume = l.wear->removed_volume(*h, k);
-      double peak = 0.0;
-      for (double w : map) peak = std::max(peak, w);
-      out += first ? "\n    " : ",\n    ";
-      first = false;
-      out += "{\"element\": " + std::to_string(l.number) +
-             ", \"track\": " + json_string(track.params().name) +
-             ", \"cells\": " + std::to_string(track.cells()) +
-             ", \"removed_volume_m3\": " + json_number(volume) +
-             ", \"removed_mass_kg\": " + json_number(volume * track.params().density) +
-             ", \"max_wear_m\": " + json_number(peak) +
-             ", \"lobes\": " + std::to_string(dominant_lobes(map)) + "}";
-    }
-  }
+  for_each_track(marcher, [&](const Liner& l, const History& h, int k, const LinerTrack& track,
+                              const std::vector<double>& map) {
+    const double volume = l.wear->removed_volume(h, k);
+    double peak = 0.0;
+    for (double w : map) peak = std::max(peak, w);
+    out += first ? "\n    " : ",\n    ";
+    first = false;
+    out += "{\"element\": " + std::to_string(l.number) +
+           ", \"track\": " + json_string(track.params().name) +
+           ", \"cells\": " + std::to_string(track.cells()) +
+           ", \"removed_volume_m3\": " + json_number(volume) +
+           ", \"removed_mass_kg\": " + json_number(volume * track.params().density) +
+           ", \"max_wear_m\": " + json_number(peak) +
+           ", \"lobes\": " + std::to_string(dominant_lobes(map)) + "}";
+  });
   out += "\n  ]";
   return out;
 }

@@ -52,6 +52,9 @@ class WearWriter {
     const LinerWear* wear = nullptr;
   };
   void snapshot(double t, const Marcher& marcher, std::string* out) const;
+  // f(liner, its committed history, track index, track, wear map) per track.
+  template <class F>
+  void for_each_track(const Marcher& marcher, F&& f) const;
 
   std::filesystem::path file_;
   double interval_ = 0.0;
