@@ -146,6 +146,38 @@ std::pair<double, double> reference_run(const fs::path& out, const fs::path& sai
   return {begun > 0.0 ? begun : 0.5 * wall, wall};
 }
 
+// Sends `sig` to a run at a random moment drawn by `random`: one time in five
+// during its start-up (from the spawn up to when the reference run had begun,
+// so the signal may come before main()), the others once the run has begun
+// (its first checkpoint, at t = 0, exists), anywhere in the reference run's
+// remaining time. Timing from the run's own start rather than from the spawn
+// keeps the moments inside the run on a loaded machine, where starting a
+// process can take longer than the whole reference run. Returns the moment
+// drawn, in [0, 1): below 0.2 the start-up, above it the run.
+double signal_at_random_moment(pid_t pid, const fs::path& out, int sig, std::mt19937& random,
+                               double begun, double wall) {
+  const double u = std::uniform_real_distribution<double>(0.0, 1.0)(random);
+  constexpr double kStartUp = 0.2;
+  if (u < kStartUp) {
+    std::this_thread::sleep_for(std::chrono::duration<double>(u / kStartUp * begun));
+  } else {
+    // Until the first checkpoint, or the process has ended (looked at, not reaped).
+    const auto give_up = Clock::now() + std::chrono::seconds(120);
+    siginfo_t info{};
+    while (!fs::exists(out / "checkpoint.bin") && Clock::now() < give_up) {
+      info.si_pid = 0;
+      if (waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 &&
+          info.si_pid == pid)
+        break;
+      std::this_thread::sleep_for(std::chrono::microseconds(500));
+    }
+    std::this_thread::sleep_for(
+        std::chrono::duration<double>((u - kStartUp) / (1.0 - kStartUp) * (wall - begun)));
+  }
+  kill(pid, sig);
+  return u;
+}
+
 unsigned fault_seed() {
   const char* env = std::getenv("RUB_FAULT_SEED");
   return env ? static_cast<unsigned>(std::strtoul(env, nullptr, 10)) : 20240515u;
@@ -283,21 +315,18 @@ TEST_CASE("SIGINT and SIGTERM at random moments; --restart reproduces the run bi
   const std::string reference_fft = slurp(d / "reference/fft.csv");
   const long steps = summary_count(d / "reference/summary.json", "steps");
   std::mt19937 random(fault_seed());
-  // Moments from the late start-up (case loading) to the end of the run.
-  std::uniform_real_distribution<double> moment(0.5 * begun, wall);
   int interrupted = 0, finished = 0, early = 0;
   for (const int sig : {SIGINT, SIGTERM}) {
     // Until `moments` signals have hit the run itself (one can also come before
     // main() installs its handlers, or after the run has finished).
     int hits = 0;
     for (int k = 0; hits < moments && k < 10 * moments; ++k) {
-      const double at = moment(random);
       CAPTURE(sig);
-      CAPTURE(at);
+      CAPTURE(k);
       const fs::path out = d / ("run" + std::to_string(sig) + "_" + std::to_string(k));
       const pid_t pid = spawn(RUB_RUBTM, jeffcott_args(out), out.string() + ".txt");
-      std::this_thread::sleep_for(std::chrono::duration<double>(at));
-      kill(pid, sig);
+      const double at = signal_at_random_moment(pid, out, sig, random, begun, wall);
+      CAPTURE(at);
       const int code = wait_for(pid);
       // Before main() installs its handlers the signal ends the process, which
       // has then written nothing; after the run has finished and the handlers
@@ -335,17 +364,14 @@ TEST_CASE("SIGKILL at random moments: the last checkpoint restarts, bit for bit"
   const auto [begun, wall] = reference_run(d / "reference", d / "reference.txt");
   const std::string reference = slurp(d / "reference/history.csv");
   std::mt19937 random(fault_seed() + 1);
-  // Moments from the late start-up (case loading) to the end of the run.
-  std::uniform_real_distribution<double> moment(0.5 * begun, wall);
   const int kills = (fault_moments() + 1) / 2;
   int killed = 0;
   for (int k = 0; killed < kills && k < 10 * kills; ++k) {
-    const double at = moment(random);
-    CAPTURE(at);
+    CAPTURE(k);
     const fs::path out = d / ("run" + std::to_string(k));
     const pid_t pid = spawn(RUB_RUBTM, jeffcott_args(out), out.string() + ".txt");
-    std::this_thread::sleep_for(std::chrono::duration<double>(at));
-    kill(pid, SIGKILL);
+    const double at = signal_at_random_moment(pid, out, SIGKILL, random, begun, wall);
+    CAPTURE(at);
     const int code = wait_for(pid);
     REQUIRE((code == -SIGKILL || code == 0));
     if (code == 0 || !fs::exists(out / "checkpoint.bin")) continue;  // done, or not begun
