@@ -122,6 +122,20 @@ flexibility of the tip nodes, reduced against full: {r['static_flexibility']['ma
         f.write(text)
 
 
+def check_against(folder, report):
+    with open(os.path.join(folder, "report.json")) as f:
+        old = json.load(f)
+    bad = [f"{key}[{i}]: committed {v}, regenerated {w}"
+           for key in ("full_hz", "reduced_hz")
+           for i, (v, w) in enumerate(zip(old[key], report[key] + [None] * len(old[key])))
+           if w is None or abs(w - v) > 1e-6 * v]
+    if bad:
+        print("the regenerated model does not reproduce " + folder + ":\n  " + "\n  ".join(bad[:10]), file=sys.stderr)
+        return 1
+    print(f"regenerated frequencies reproduce {folder}/report.json to 1e-6 ({len(old['full_hz'])} modes)")
+    return 0
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--design", choices=["A", "B", "both"], default="both")
@@ -131,12 +145,18 @@ def main():
     p.add_argument("--hs", type=float, default=3.0, help="element size, mm")
     p.add_argument("--modes", type=int, default=30)
     p.add_argument("--one-speed", action="store_true", help="skip the prestressed runs (no K1.mtx)")
+    p.add_argument("--check", help="a committed model folder (one design): fail unless the regenerated full and "
+                   "reduced frequencies reproduce its report.json to 1e-6")
     args = p.parse_args()
     if args.out and args.design == "both":
         mg.fail("--out needs --design A or B")
     if not os.path.exists(args.rubcms):
         mg.fail(f"rubcms not found at {args.rubcms}: build it (cmake --build build --target rubcms) or give --rubcms")
+    if args.check and args.design == "both":
+        mg.fail("--check needs --design A or B")
     reports = {k: make(k, args) for k in (["A", "B"] if args.design == "both" else [args.design])}
+    if args.check:
+        return check_against(args.check, reports[args.design])
     if len(reports) == 2:
         fa, fb = reports["A"]["full_hz"][0], reports["B"]["full_hz"][0]
         print(f"first frequency: A {fa:.3f} Hz, B {fb:.3f} Hz ({(fb - fa) / fa:+.3%})")

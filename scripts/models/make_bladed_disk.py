@@ -299,6 +299,17 @@ def check_against(folder, summary):
     with open(os.path.join(folder, "families.json")) as f:
         old = json.load(f)
     bad = []
+    # The physics the committed model stands on, checked on the regenerated one: the
+    # periodic faces match node for node, the full model is CalculiX's cyclic-symmetry
+    # model to its printed digits, degenerate pairs stay degenerate in both models.
+    g = summary["geometry"]
+    if g["face_match_mm"] > 1e-9 or g["merge_mm"] > 1e-9:
+        bad.append(f"sector faces match to {g['face_match_mm']:.1e} mm, merged nodes to {g['merge_mm']:.1e} mm (> 1e-9)")
+    if max(summary["full_vs_cyclic"].values()) > 1e-6:
+        bad.append(f"full model vs ccx's cyclic-symmetry model: {max(summary['full_vs_cyclic'].values()):.1e} (> 1e-6)")
+    for key in ("full_pair_split", "reduced_pair_split"):
+        if summary[key] > 1e-7:
+            bad.append(f"{key} {summary[key]:.1e} (> 1e-7): a degenerate pair split")
     for key in ("full_hz", "reduced_hz"):
         for k, v in old[key].items():
             w = summary[key].get(k)
@@ -307,7 +318,7 @@ def check_against(folder, summary):
     if bad:
         print("the regenerated model does not reproduce " + folder + ":\n  " + "\n  ".join(bad[:10]), file=sys.stderr)
         return 1
-    print(f"regenerated frequencies reproduce {folder}/families.json to 1e-6")
+    print(f"regenerated frequencies reproduce {folder}/families.json to 1e-6; faces, cyclic reference and pairs hold")
     return 0
 
 
