@@ -23,6 +23,10 @@ add_dependencies(test_transient_job rubtm)
 rub_add_test(test_element_examples SOURCES test_element_examples.cpp
              LIBS rub::cases tomlplusplus::tomlplusplus)
 
+# The steady-state job on the paper-sized model (data/models).
+rub_add_test(test_harmonic_job SOURCES test_harmonic_job.cpp LIBS rub::cases TIMEOUT 300)
+target_compile_definitions(test_harmonic_job PRIVATE RUB_MODELS_DIR="${PROJECT_SOURCE_DIR}/data/models")
+
 rub_add_test(test_cli SOURCES test_cli.cpp LIBS rub::cases)
 target_compile_definitions(test_cli PRIVATE RUB_RUBTM="$<TARGET_FILE:rubtm>" RUB_RUBHB="$<TARGET_FILE:rubhb>"
                                             RUB_EXAMPLES_DIR="${_examples}")

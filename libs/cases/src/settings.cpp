@@ -41,6 +41,8 @@ Enum choice(const TomlParams& p, std::string_view key, Enum fallback,
   throw p.error(key, "must be " + list);
 }
 
+constexpr std::pair<const char*, CorrectorMethod> kCorrectors[] = {
+    {"newton", CorrectorMethod::newton}, {"ceres", CorrectorMethod::ceres}};
 constexpr std::pair<const char*, CorrectorSolver> kCorrectorSolvers[] = {
     {"auto", CorrectorSolver::automatic},
     {"dense_qr", CorrectorSolver::dense_qr},
@@ -122,7 +124,9 @@ void bind_harmonic(const TomlParams& p, double omega0, HarmonicOptions* h) {
   h->tolerance = p.number_or("tolerance", d.tolerance);
   h->absolute_tolerance = p.number_or("absolute_tolerance", d.absolute_tolerance);
   h->max_iterations = integer("max_iterations", d.max_iterations);
+  h->corrector = choice(p, "corrector", d.corrector, kCorrectors);
   h->linear_solver = choice(p, "linear_solver", d.linear_solver, kCorrectorSolvers);
+  h->sparse_jacobians = p.boolean_or("sparse_jacobians", d.sparse_jacobians);
   h->max_points = integer("max_points", d.max_points);
   h->target_iterations = integer("target_iterations", d.target_iterations);
   h->max_tangent_angle = p.number_or("max_tangent_angle", d.max_tangent_angle);

@@ -94,7 +94,8 @@ bool fill_block(Solver& lu, const Eigen::MatrixXcd& b, const std::vector<Index>&
     blk->x.resize(b.rows(), 0);
   }
   blk->z = lu.solve(p);
-  Eigen::MatrixXcd r(m, m);
+  Eigen::MatrixXcd& r = blk->r;
+  r.resize(m, m);
   blk->qlin.resize(m);
   for (Index i = 0; i < m; ++i) {
     r.row(i) = blk->x.row(nl[static_cast<size_t>(i)]);

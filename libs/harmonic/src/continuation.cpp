@@ -8,6 +8,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "rub/harmonic/jacobian.hpp"
 #include "rub/harmonic/stability.hpp"
 
 namespace rub {
@@ -34,23 +35,23 @@ void finish(HarmonicSummary* s, const HarmonicSystem& system, Clock::time_point 
   s->jacobian_evaluations = system.stats().jacobians;
 }
 
-// Unit tangent in z = (kappa x, omega) at a point, oriented along `previous`.
+// Unit tangent in z = (kappa x, omega) at a point, oriented along `previous`: the
+// solution of [[J / kappa, dr/domega], [previous^T]] t = (0, 1), i.e. the bordered
+// [[J, kappa dr/domega], [previous^T]] of the structured Jacobian (jacobian.hpp),
+// regular at turning points.
 bool tangent_at(HarmonicSystem& system, const Eigen::VectorXd& x, double omega, double kappa,
                 const Eigen::VectorXd& previous, Eigen::VectorXd* tangent) {
   const Index dim = system.unknowns();
   Eigen::VectorXd r(dim), dw(dim);
-  Eigen::MatrixXd j(dim, dim);
-  Eigen::Ref<Eigen::MatrixXd> jr(j);
   Eigen::Ref<Eigen::VectorXd> dwr(dw);
-  if (!system.evaluate(x, omega, r, &jr, &dwr)) return false;
-  Eigen::MatrixXd a(dim + 1, dim + 1);
-  a.topLeftCorner(dim, dim) = j / kappa;
-  a.topRightCorner(dim, 1) = dw;
-  a.bottomRows(1) = previous.transpose();
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(dim + 1);
-  rhs[dim] = 1.0;
-  Eigen::FullPivLU<Eigen::MatrixXd> lu(a);
-  Eigen::VectorXd t = lu.solve(rhs);
+  HbJacobian jac;
+  if (!system.evaluate_structured(x, omega, r, &jac, &dwr)) return false;
+  const Eigen::VectorXd border = kappa * dw, px = previous.head(dim);
+  if (!jac.factorize(&border, &px, previous[dim])) return false;
+  Eigen::VectorXd t(dim + 1);
+  double tw = 0.0;
+  jac.solve(Eigen::VectorXd::Zero(dim), t.head(dim), 1.0, &tw);
+  t[dim] = tw;
   if (!t.allFinite() || t.norm() == 0.0) return false;
   t.normalize();
   if (t.dot(previous) < 0.0) t = -t;

@@ -31,7 +31,8 @@
 namespace rub {
 
 struct HarmonicBlock {
-  Eigen::MatrixXcd s, ds;       // m x m condensed dynamic stiffness and d/dW
+  Eigen::MatrixXcd r;           // m x m receptance R_k = B^T D_k^{-1} B
+  Eigen::MatrixXcd s, ds;       // m x m condensed dynamic stiffness S_k = R_k^{-1} and d/dW
   Eigen::VectorXcd qlin, dqlin;  // m: linear response to the loads at N, and d/dW
   Eigen::MatrixXcd x;           // n x m: D^{-1} B
   Eigen::VectorXcd z;           // n: D^{-1} P

@@ -1,8 +1,13 @@
 #pragma once
-// The harmonic-balance corrector: Ceres Solver (Levenberg-Marquardt trust
-// region) on the condensed HB residual with its analytic Jacobian, one
-// CostFunction with one parameter block. Ceres is included by corrector.cpp
-// only.
+// The harmonic-balance corrector: the root of the condensed HB residual at a
+// fixed speed, or on the arclength hyperplane of continuation, by one of
+//  - newton (default): Powell's dogleg trust region on the structured Jacobian
+//    (jacobian.hpp): each Newton step is one small dense solve on the unknowns
+//    that contact touches, exact and regular at turning points (the arclength
+//    row is a border of that solve);
+//  - ceres: Ceres Solver's dogleg on the dense Jacobian, one CostFunction with
+//    one parameter block (the reference; Ceres is included by
+//    ceres_corrector.cpp only).
 //
 // A least-squares minimum that is not a root is a failure, never a point: the
 // final residual is re-evaluated and accepted only when

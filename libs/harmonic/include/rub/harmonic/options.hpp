@@ -15,7 +15,9 @@
 
 namespace rub {
 
-// The corrector's linear solver (a Ceres LinearSolverType).
+// The corrector (corrector.hpp): the structured dogleg Newton, or Ceres.
+enum class CorrectorMethod { newton, ceres };
+// The Ceres corrector's linear solver (a Ceres LinearSolverType).
 enum class CorrectorSolver { automatic, dense_qr, dense_normal_cholesky, sparse_normal_cholesky };
 // How the stability of each point is computed (stability.hpp).
 enum class StabilityMethod { hill, shooting, both, none };
@@ -29,11 +31,13 @@ struct HarmonicOptions {
                       // > 4H (exact for cubic non-linearities), or >= 16H when a
                       // non-linear element is not smooth (contact); otherwise N > 2H
   int nu = 1;         // omega / w: 1 for engine orders, > 1 for sub-harmonic solutions
+  bool sparse_jacobians = true;  // take SparseJacobian elements' Jacobians as triplets
 
   // Corrector (Ceres trust region on the HB residual).
   double tolerance = 1e-9;           // converged when |r| <= tolerance * (|S q_lin| + |f_nl|)
   double absolute_tolerance = 0.0;   // ... or |r| <= absolute_tolerance (N)
   int max_iterations = 60;           // corrector iterations per point
+  CorrectorMethod corrector = CorrectorMethod::newton;
   // sparse_normal_cholesky only if Ceres has a sparse library, else automatic.
   CorrectorSolver linear_solver = CorrectorSolver::automatic;
 

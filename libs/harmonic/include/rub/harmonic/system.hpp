@@ -19,7 +19,17 @@
 // element Jacobians dfdq and dfdv and Nabla the time-derivative operator on the
 // coefficients; dr/dW holds dS_k/dW, dqlin_k/dW, the velocity part Jv Nabla x / W
 // and the explicit speed dependence of the elements (a central difference of the
-// force samples at fixed q, v). After prepare(), evaluate() does not allocate.
+// force samples at fixed q, v).
+//
+// The AFT Jacobian is built only on what contact touches: the element Jacobians
+// are taken as triplets from elements with the SparseJacobian capability
+// (options.sparse_jacobians; the others' dense outputs are scanned for non-zero
+// entries), each (row, column) pair of element DOFs with a non-zero sample over
+// the period gets a column of samples, and Jq, Jv live on the active DOFs only
+// (the rows and columns of those pairs; HbJacobian, jacobian.hpp). Its cost
+// follows the pairs in contact, not the square of the element's DOFs. After
+// prepare(), evaluate() does not allocate unless the pairs or active DOFs
+// outgrow every earlier evaluation.
 
 #include <Eigen/Core>
 #include <chrono>
@@ -31,6 +41,7 @@
 #include "rub/elements/element.hpp"
 #include "rub/harmonic/aft.hpp"
 #include "rub/harmonic/condensation.hpp"
+#include "rub/harmonic/jacobian.hpp"
 #include "rub/harmonic/options.hpp"
 #include "rub/model/linear_model.hpp"
 #include "rub/structure/linear_structure.hpp"
@@ -81,6 +92,12 @@ class HarmonicSystem {
   bool evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double omega,
                 Eigen::Ref<Eigen::VectorXd> r, Eigen::Ref<Eigen::MatrixXd>* jacobian,
                 Eigen::Ref<Eigen::VectorXd>* dr_domega);
+  // As above with dr/dx in the structured form (jacobian.hpp); `jacobian` is
+  // valid until the next prepare() at another speed. The dense form above is
+  // this one followed by HbJacobian::to_dense().
+  bool evaluate_structured(const Eigen::Ref<const Eigen::VectorXd>& x, double omega,
+                           Eigen::Ref<Eigen::VectorXd> r, HbJacobian* jacobian,
+                           Eigen::Ref<Eigen::VectorXd>* dr_domega);
 
   // |S_k qlin_k| + |F(x)| of the last evaluate(): the force scale of the
   // relative convergence test.
@@ -112,8 +129,14 @@ class HarmonicSystem {
   // Samples q, v of the non-linear DOFs from x at base frequency w.
   void sample_state(const Eigen::Ref<const Eigen::VectorXd>& x, double w);
   // Element forces (and Jacobian samples) at the sampled state; into fs (N x m).
+  // Element forces (and Jacobian samples into the pair slots) at the sampled state.
   bool sample_forces(double omega, bool jacobians, Eigen::MatrixXd* fs);
-  void assemble_jacobians(double w);
+  // The active DOFs and Jq, Jv on them from the pair slots.
+  void assemble_jacobians();
+  void add_sample(Index pair, int sample, double value, bool velocity);
+  void grow_slots(Index capacity);
+  void reserve_active(Index a);
+  static constexpr Index kSlotDoubles = Index{1} << 20;
 
   const LinearModel& model_;
   std::vector<const Element*> all_;
@@ -125,12 +148,20 @@ class HarmonicSystem {
   std::unique_ptr<Aft> aft_;
   std::unique_ptr<LinearPart> linear_;
   std::vector<std::unique_ptr<Local>> locals_;
-  Index pairs_ = 0;
-  std::vector<bool> pair_velocity_;
-  std::vector<std::pair<Index, Index>> pair_rows_;  // (row dof, col dof) in N
+  Index pairs_ = 0;                                 // distinct (row, col) pairs of element DOFs
+  std::vector<std::pair<Index, Index>> pair_rows_;  // (row dof, col dof) in N, per pair
+  // Pair slots of the last Jacobian evaluation: slot_of_[pair] (-1: none), the
+  // pairs in slot order, their samples (columns of jqs_, jvs_) and velocity flags.
+  std::vector<Index> slot_of_, used_pairs_;
+  std::vector<char> slot_velocity_;
+  // Active DOFs (positions in N) and scratch positions (-1 outside assembly).
+  std::vector<Index> active_, active_pos_;
+  bool velocity_ = false;             // some slot has a velocity Jacobian
+  std::vector<double> jq_storage_, jv_storage_;  // Jq, Jv on the active unknowns
+  HbJacobian jacobian_;               // for the dense evaluate()
   // Workspace (sized at construction).
-  Eigen::MatrixXd qs_, vs_, fs_, fp_, fm_, fc_, fcw_, vc_, jqs_, jvs_, jq_, jv_;
-  Eigen::VectorXd dfw_;
+  Eigen::MatrixXd qs_, vs_, fs_, fp_, fm_, fc_, fcw_, vc_, jqs_, jvs_;
+  Eigen::VectorXd dfw_, xa_;
   std::vector<std::complex<double>> spec_;
   Eigen::VectorXcd qk_, sq_, sl_;
   double scale_ = 0.0;
