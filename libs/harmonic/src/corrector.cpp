@@ -4,19 +4,12 @@
 #include "rub/harmonic/corrector.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "corrector_backends.hpp"
+#include "dogleg.hpp"
 
 namespace rub {
 namespace {
-
-std::string sci(double x) {
-  std::ostringstream s;
-  s.precision(3);
-  s << std::scientific << x;
-  return s.str();
-}
 
 const char* corrector_name(const HarmonicOptions& o) {
   return o.corrector == CorrectorMethod::ceres ? "Ceres" : "dogleg";
@@ -49,8 +42,9 @@ CorrectorResult correct_point(HarmonicSystem& system, double omega, Eigen::Vecto
   const Index dim = system.unknowns();
   CorrectorResult out;
   if (dim > 0)
-    out = options.corrector == CorrectorMethod::ceres ? detail::ceres_point(system, omega, x, options)
-                                                      : detail::newton_point(system, omega, x, options);
+    out = options.corrector == CorrectorMethod::ceres
+              ? detail::ceres_point(system, omega, x, options)
+              : detail::newton_point(system, omega, x, options);
   // The explicit root test at the returned point.
   Eigen::VectorXd r(dim);
   if (!system.evaluate(*x, omega, r, nullptr, nullptr)) {
@@ -60,11 +54,12 @@ CorrectorResult correct_point(HarmonicSystem& system, double omega, Eigen::Vecto
   }
   out.residual_norm = r.norm();
   out.residual_scale = system.residual_scale();
-  out.converged =
-      dim == 0 || detail::is_root(out.residual_norm, out.residual_scale, options.tolerance, options);
+  out.converged = dim == 0 || detail::is_root(out.residual_norm, out.residual_scale,
+                                              options.tolerance, options);
   if (!out.converged)
-    out.message = "not a root: |r| = " + sci(out.residual_norm) + " N > tolerance " +
-                  sci(options.tolerance) + " x scale " + sci(out.residual_scale) + " N after " +
+    out.message = "not a root: |r| = " + detail::scientific(out.residual_norm) + " N > tolerance " +
+                  detail::scientific(options.tolerance) + " x scale " +
+                  detail::scientific(out.residual_scale) + " N after " +
                   std::to_string(out.iterations) + " iterations (" + corrector_name(options) +
                   ": " + out.message + ")";
   return out;
@@ -99,14 +94,15 @@ CorrectorResult correct_arclength(HarmonicSystem& system, Eigen::VectorXd* x, do
   const double g = detail::arclength_equation(p, tangent, z_pred, kappa);
   out.residual_norm = r.norm();
   out.residual_scale = system.residual_scale();
-  const bool root =
-      dim == 0 || detail::is_root(out.residual_norm, out.residual_scale, options.tolerance, options);
+  const bool root = dim == 0 || detail::is_root(out.residual_norm, out.residual_scale,
+                                                options.tolerance, options);
   // |weight g| <= tolerance * force scale, as for the HB rows.
   const bool plane = detail::on_plane(g, zsize, step, options);
   out.converged = root && plane;
   if (!out.converged)
-    out.message = std::string(root ? "off the arclength plane" : "not a root") + ": |r| = " +
-                  sci(out.residual_norm) + " N (scale " + sci(out.residual_scale) + " N) after " +
+    out.message = std::string(root ? "off the arclength plane" : "not a root") +
+                  ": |r| = " + detail::scientific(out.residual_norm) + " N (scale " +
+                  detail::scientific(out.residual_scale) + " N) after " +
                   std::to_string(out.iterations) + " iterations (" + corrector_name(options) +
                   ": " + out.message + ")";
   return out;

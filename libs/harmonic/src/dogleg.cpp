@@ -7,16 +7,13 @@
 #include <sstream>
 
 namespace rub::detail {
-namespace {
 
-std::string sci(double x) {
+std::string scientific(double x) {
   std::ostringstream s;
   s.precision(3);
   s << std::scientific << x;
   return s.str();
 }
-
-}  // namespace
 
 DoglegResult dogleg(DoglegProblem& problem, Eigen::VectorXd* z, int max_iterations) {
   DoglegResult out;
@@ -33,8 +30,8 @@ DoglegResult dogleg(DoglegProblem& problem, Eigen::VectorXd* z, int max_iteratio
       return out;
     }
     if (out.iterations >= max_iterations) {
-      out.message = "no root after " + std::to_string(out.iterations) + " iterations (|r| = " +
-                    sci(r.norm()) + ")";
+      out.message = "no root after " + std::to_string(out.iterations) +
+                    " iterations (|r| = " + scientific(r.norm()) + ")";
       return out;
     }
     const bool newton = problem.newton_step(r, &dn) && dn.allFinite();
@@ -55,7 +52,7 @@ DoglegResult dogleg(DoglegProblem& problem, Eigen::VectorXd* z, int max_iteratio
         const double gn = std::sqrt(gg);
         if (!(gn > 0.0)) {
           out.message = "the gradient of |r|^2 vanishes away from a root (|r| = " +
-                        sci(std::sqrt(r2)) + ")";
+                        scientific(std::sqrt(r2)) + ")";
           return out;
         }
         if (!newton || alpha * gn >= delta) {
@@ -84,9 +81,12 @@ DoglegResult dogleg(DoglegProblem& problem, Eigen::VectorXd* z, int max_iteratio
         accepted = true;
         *z = zt;
         r = rt;
-        if (rho > 0.75 && dnorm >= 0.99 * delta) delta = 3.0 * dnorm;
-        else if (rho < 0.25) delta = 0.25 * dnorm;
-        else if (!std::isfinite(delta)) delta = std::max(dnorm, 1e-300);
+        if (rho > 0.75 && dnorm >= 0.99 * delta)
+          delta = 3.0 * dnorm;
+        else if (rho < 0.25)
+          delta = 0.25 * dnorm;
+        else if (!std::isfinite(delta))
+          delta = std::max(dnorm, 1e-300);
         continue;
       }
       // Rejected: the kept Jacobian now belongs to zt, but dn, g and J g are z's.
@@ -94,11 +94,12 @@ DoglegResult dogleg(DoglegProblem& problem, Eigen::VectorXd* z, int max_iteratio
       if (!(delta > 1e-15 * std::max(z->norm(), 1e-300)) || out.iterations >= max_iterations) {
         // Leave the problem's Jacobian and state at z.
         problem.evaluate(*z, &r, true);
-        out.message = (ok ? "the trust region collapsed" : "the residual cannot be evaluated "
-                                                           "near the iterate: " +
-                                                               problem.failure()) +
+        out.message = (ok ? "the trust region collapsed"
+                          : "the residual cannot be evaluated "
+                            "near the iterate: " +
+                                problem.failure()) +
                       std::string(" after ") + std::to_string(out.iterations) +
-                      " iterations (|r| = " + sci(std::sqrt(r2)) + ")";
+                      " iterations (|r| = " + scientific(std::sqrt(r2)) + ")";
         return out;
       }
     }

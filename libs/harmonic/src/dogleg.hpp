@@ -42,4 +42,7 @@ struct DoglegResult {
 // Starts from and overwrites z.
 DoglegResult dogleg(DoglegProblem& problem, Eigen::VectorXd* z, int max_iterations);
 
+// x in scientific notation with 4 significant digits ("2.670e+00"), for messages.
+std::string scientific(double x);
+
 }  // namespace rub::detail

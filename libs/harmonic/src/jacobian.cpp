@@ -41,7 +41,8 @@ Eigen::Map<const Eigen::MatrixXd> HbJacobian::jn() const {
 void HbJacobian::reserve(Index a, Index m, int harmonics) {
   active_.reserve(static_cast<size_t>(m));
   const Index na = a * (2 * harmonics + 1);
-  if (jn_storage_.size() < static_cast<size_t>(na * na)) jn_storage_.resize(static_cast<size_t>(na * na));
+  if (jn_storage_.size() < static_cast<size_t>(na * na))
+    jn_storage_.resize(static_cast<size_t>(na * na));
 }
 
 Eigen::Map<Eigen::MatrixXd> HbJacobian::reset(const LinearPart& linear, int harmonics,
@@ -73,26 +74,24 @@ void HbJacobian::apply_receptance(const Eigen::Ref<const Eigen::VectorXd>& x,
 
 void HbJacobian::apply(const Eigen::Ref<const Eigen::VectorXd>& x,
                        Eigen::Ref<Eigen::VectorXd> y) const {
-  const int h = harmonics();
-  for (int k = 0; k <= h; ++k) apply_block(linear_->block(k).s, k, m_, x, y, false);
-  const Index na = static_cast<Index>(active_.size());
-  if (na == 0) return;
-  Eigen::VectorXd xa(active_unknowns());
-  gather(x, xa);
-  const Eigen::VectorXd t = jn() * xa;
-  for (Index c = 0; c < c_; ++c)
-    for (Index p = 0; p < na; ++p) y[c * m_ + active_[static_cast<size_t>(p)]] -= t[c * na + p];
+  apply_product(x, y, false);
 }
 
 void HbJacobian::apply_transpose(const Eigen::Ref<const Eigen::VectorXd>& x,
                                  Eigen::Ref<Eigen::VectorXd> y) const {
+  apply_product(x, y, true);
+}
+
+void HbJacobian::apply_product(const Eigen::Ref<const Eigen::VectorXd>& x,
+                               Eigen::Ref<Eigen::VectorXd> y, bool transpose) const {
   const int h = harmonics();
-  for (int k = 0; k <= h; ++k) apply_block(linear_->block(k).s, k, m_, x, y, true);
+  for (int k = 0; k <= h; ++k) apply_block(linear_->block(k).s, k, m_, x, y, transpose);
   const Index na = static_cast<Index>(active_.size());
   if (na == 0) return;
   Eigen::VectorXd xa(active_unknowns());
   gather(x, xa);
-  const Eigen::VectorXd t = jn().transpose() * xa;
+  const Eigen::VectorXd t =
+      transpose ? Eigen::VectorXd(jn().transpose() * xa) : Eigen::VectorXd(jn() * xa);
   for (Index c = 0; c < c_; ++c)
     for (Index p = 0; p < na; ++p) y[c * m_ + active_[static_cast<size_t>(p)]] -= t[c * na + p];
 }

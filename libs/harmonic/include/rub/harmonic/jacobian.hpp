@@ -77,7 +77,10 @@ class HbJacobian {
   // y = R x or y = R^T x, block by block (R_k = linear.block(k).r).
   void apply_receptance(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> y,
                         bool transpose) const;
-  // y_A (the active unknowns of a full vector) and its scatter back.
+  // y = J x or J^T x.
+  void apply_product(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> y,
+                     bool transpose) const;
+  // y_A: the active unknowns of a full vector.
   void gather(const Eigen::Ref<const Eigen::VectorXd>& full, Eigen::Ref<Eigen::VectorXd> a) const;
 
   const LinearPart* linear_ = nullptr;
