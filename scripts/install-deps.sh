@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian packages that rub's build, tests and plots need (GNU parallel:
-# the rubstudy recipe and its test; slurm-wlm and munge, for the `cluster` test only,
+# the rubstudy recipe and its test; libhdf5: results.h5; slurm-wlm and munge, for the `cluster` test only,
 # are installed by tests/cluster/test_study_slurm.sh itself).
 # Idempotent: packages already present are skipped; runs apt-get update only
 # when something is missing. Run as root (or through sudo) on Debian 12.
@@ -12,6 +12,7 @@ packages=(
   doctest-dev libtomlplusplus-dev libspectra-dev libsuitesparse-dev
   python3 python3-matplotlib python3-numpy
   gmsh calculix-ccx
+  parallel libhdf5-dev python3-h5py
 )
 
 missing=()

@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "rub/cases/case.hpp"
+#include "rub/cases/results_h5.hpp"
 #include "rub/cases/study.hpp"
 #include "rub/cases/study_run.hpp"
 #include "rub/cases/study_threshold.hpp"
@@ -26,7 +27,8 @@ extern "C" void on_stop_signal(int) { g_stop.store(true); }
 void print_help(const po::options_description& options) {
   std::cout
       << "Usage: rubstudy STUDY.toml [options]\n"
-         "       rubstudy collect STUDY.toml [-o DIR]\n\n"
+         "       rubstudy collect STUDY.toml [-o DIR]\n"
+         "       rubstudy h5 OUTDIR... [--hdf5-only]   (results.h5 of rubtm/rubhb/study folders)\n\n"
          "Runs a parametric study: a base case and parameters over its keys (the dotted\n"
          "paths of --set) as a [grid], a [list] or a [sample] (lhs | random, seeded).\n"
          "Each case runs rubtm or rubhb in this process into DIR/cases/NNNN (results\n"
@@ -167,6 +169,7 @@ int main(int argc, char** argv) {
     ("shard", po::value<std::string>(), "run only the K-th of N slices of the cases: --shard K/N (1-based)")
     ("resume", "skip the cases (and threshold probes) that are complete")
     ("find-threshold", po::value<std::string>(), "bisect KEY over [threshold] range to its criterion's onset")
+    ("hdf5-only", "rubstudy h5: remove the CSV tables once results.h5 is written")
     ("quiet,q", "no progress and no messages on success");
   // clang-format on
   po::options_description hidden;
@@ -174,7 +177,7 @@ int main(int argc, char** argv) {
   po::options_description all;
   all.add(options).add(hidden);
   po::positional_options_description positional;
-  positional.add("positional", 2);
+  positional.add("positional", -1);
   po::variables_map vm;
   try {
     po::store(po::command_line_parser(argc, argv).options(all).positional(positional).run(), vm);
@@ -193,6 +196,27 @@ int main(int argc, char** argv) {
   }
   std::vector<std::string> args;
   if (vm.count("positional")) args = vm["positional"].as<std::vector<std::string>>();
+  if (!args.empty() && args[0] == "h5") {
+    if (args.size() < 2) {
+      std::cerr << "rubstudy h5: expected one or more output folders\n";
+      return 2;
+    }
+    try {
+      for (size_t i = 1; i < args.size(); ++i) {
+        const auto tables = rub::write_results_h5(args[i], vm.count("hdf5-only") > 0);
+        if (tables.empty()) throw rub::InputError(args[i] + ": no history.csv, frf.csv, wear.csv or study.csv");
+        if (!vm.count("quiet")) {
+          std::cerr << "rubstudy: " << (std::filesystem::path(args[i]) / "results.h5").string() << " from";
+          for (const auto& t : tables) std::cerr << " " << t.string();
+          std::cerr << "\n";
+        }
+      }
+    } catch (const rub::InputError& e) {
+      std::cerr << "rubstudy: error: " << e.what() << "\n";
+      return 2;
+    }
+    return 0;
+  }
   if (!args.empty() && args[0] == "collect") {
     vm.emplace("collect", po::variable_value());
     args.erase(args.begin());

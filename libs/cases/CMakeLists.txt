@@ -4,5 +4,5 @@ file(GLOB _rub_cases_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*
 rub_add_library(cases
   SOURCES ${_rub_cases_sources}
   PUBLIC_DEPS rub::harmonic
-  PRIVATE_DEPS tomlplusplus::tomlplusplus PkgConfig::FFTW3 Boost::program_options)
+  PRIVATE_DEPS tomlplusplus::tomlplusplus PkgConfig::FFTW3 PkgConfig::HDF5 Boost::program_options)
 target_compile_definitions(rub_cases PRIVATE RUB_VERSION="${PROJECT_VERSION}")

@@ -61,3 +61,9 @@ rub_add_test(test_contacts_writer SOURCES test_contacts_writer.cpp LIBS rub::cas
 # wear writer header).
 rub_add_test(test_wear_writer SOURCES test_wear_writer.cpp LIBS rub::cases)
 target_include_directories(test_wear_writer PRIVATE ${PROJECT_SOURCE_DIR}/libs/cases/src)
+
+# results.h5 read back with h5py against the CSV tables (skipped without python3-h5py).
+add_test(NAME test_results_h5
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_results_h5.py $<TARGET_FILE:rubstudy>
+                 ${PROJECT_SOURCE_DIR}/data/examples)
+set_tests_properties(test_results_h5 PROPERTIES LABELS "unit" TIMEOUT 300 SKIP_RETURN_CODE 77)

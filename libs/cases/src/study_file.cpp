@@ -330,6 +330,9 @@ Study read_study_text(const std::string& text, const std::filesystem::path& file
   if (!output.empty()) s.output = std::filesystem::absolute(output).lexically_normal();
   else if (top.has("output")) s.output = std::filesystem::absolute(top.path("output")).lexically_normal();
   else s.output = (ctx.base / "out" / file.stem()).lexically_normal();
+  s.hdf5 = top.string_or("hdf5", "none");
+  if (s.hdf5 != "none" && s.hdf5 != "both" && s.hdf5 != "only")
+    throw top.error("hdf5", "expected \"none\", \"both\" (results.h5 next to the CSV tables) or \"only\"");
   if (top.has("set")) s.sets = set_texts(top.child("set"), ctx, "set");
   if (top.has("unset")) s.unsets = top.strings("unset");
 

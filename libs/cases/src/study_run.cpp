@@ -12,6 +12,7 @@
 #include "rub/cases/case.hpp"
 #include "rub/cases/harmonic_job.hpp"
 #include "rub/cases/output_folder.hpp"
+#include "rub/cases/results_h5.hpp"
 #include "rub/cases/transient_job.hpp"
 #include "rub/model/error.hpp"
 
@@ -111,6 +112,17 @@ CaseResult run_study_case(const Study& s, const std::vector<std::string>& sets,
       r.message = e.what();
     }
   }
+  if (s.hdf5 != "none" && r.exit_code != 130) {
+    try {
+      write_results_h5(dir, s.hdf5 == "only");
+    } catch (const InputError& e) {
+      if (r.exit_code == 0) {
+        r.exit_code = 1;
+        r.status = "hdf5 failed";
+        r.message = e.what();
+      }
+    }
+  }
   r.wall_time_s = now_s() - t0;
   return r;
 }
@@ -189,6 +201,7 @@ CollectSummary collect_study(const Study& s) {
   }
   std::filesystem::create_directories(s.output);
   write_file_atomically(s.output / "study.csv", text);
+  if (s.hdf5 != "none") write_results_h5(s.output);  // the study table; study.csv stays
   return out;
 }
 

@@ -65,6 +65,10 @@ struct Study {
   std::vector<MetricSpec> metrics;
   ThresholdSpec threshold;
   std::vector<StudyDesign> designs;
+  // hdf5 = "none" | "both" | "only": results.h5 in every case folder (and the
+  // study table in <output>/results.h5); "only" removes a case's CSV tables
+  // once converted (rub/cases/results_h5.hpp).
+  std::string hdf5 = "none";
 
   // The folder of a case: <output>/cases/<id>.
   std::filesystem::path case_dir(const StudyCase& c) const;

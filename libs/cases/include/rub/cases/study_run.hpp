@@ -14,6 +14,9 @@
 // case in study order; written (atomically) at the end of an unsharded run and
 // by collect_study, which merges the rows of every shard.
 //
+// With the study's hdf5 = "both" or "only", each case folder also gets
+// results.h5 (before its row), and the study folder the study table in one.
+//
 // A failed case (exit 1, or 2 for a parameter value its case rejects) is
 // recorded with its status and message and the study goes on.
 
