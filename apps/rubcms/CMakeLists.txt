@@ -1,7 +1,7 @@
 add_executable(rubcms main.cpp cms_job.cpp ccx_run.cpp json_text.cpp)
 target_link_libraries(rubcms PRIVATE rub::cases rub::model Boost::program_options)
 target_compile_options(rubcms PRIVATE -Wall -Wextra)
-# --plot runs scripts/rubplot.py from the source tree (RUB_SCRIPTS overrides).
+# --plot runs scripts/models/plot_cms.py from the source tree (RUB_SCRIPTS overrides).
 target_compile_definitions(rubcms PRIVATE RUB_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 install(TARGETS rubcms RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

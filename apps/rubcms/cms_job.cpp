@@ -542,7 +542,7 @@ int run_cms(const CmsOptions& o) {
     std::cout << line;
   }
   if (o.plot) {
-    const fs::path script = o.scripts / "rubplot.py";
+    const fs::path script = o.scripts / "models" / "plot_cms.py";
     const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + o.output.string() + "'" +
                             (o.quiet ? " > /dev/null" : "");
     if (std::system(cmd.c_str()) != 0) std::cerr << "rubcms: warning: the plot failed (" << cmd << ")\n";

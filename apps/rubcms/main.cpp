@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
     ("shapes", "also write shapes.csv: the boundary DOFs of the full and reduced modes")
     ("keep-job", "keep the ccx job folder (OUTDIR/ccx)")
     ("ccx", po::value<std::string>()->default_value("ccx"), "the CalculiX executable")
-    ("plot", "draw full vs reduced frequencies (OUTDIR/plots/frequencies.png, scripts/rubplot.py)")
+    ("plot", "draw full vs reduced frequencies (OUTDIR/plots/frequencies.png, scripts/models/plot_cms.py)")
     ("quiet,q", "no messages on success");
   // clang-format on
   po::options_description hidden;

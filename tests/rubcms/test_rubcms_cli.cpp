@@ -158,3 +158,14 @@ TEST_CASE("a non-symmetric stiffness is refused (exit 2)") {
   CHECK(r.code == 2);
   CHECK(contains(r.err, "not symmetric"));
 }
+
+TEST_CASE("--plot draws full vs reduced frequencies (scripts/models/plot_cms.py)") {
+  const fs::path out = rub::test::scratch() / "brick_plot";
+  std::vector<std::string> args = brick_args(out);
+  args.push_back("--plot");
+  const auto r = run(kRubcms, args);
+  REQUIRE(r.code == 0);
+  CHECK(!contains(r.err, "plot failed"));
+  REQUIRE(fs::exists(out / "plots" / "frequencies.png"));
+  CHECK(fs::file_size(out / "plots" / "frequencies.png") > 10000);
+}
