@@ -15,6 +15,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <thread>
 
@@ -79,6 +80,13 @@ std::string slurp(const fs::path& p) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// The number written after `key` in `text` (NaN when the key is absent).
+double number_after(const std::string& text, const std::string& key) {
+  const size_t at = text.find(key);
+  if (at == std::string::npos) return std::nan("");
+  return std::stod(text.substr(at + key.size()));
 }
 
 // m = 2 kg, k = 800 N/m: omega_n = 20 rad/s.
@@ -334,6 +342,75 @@ TEST_CASE("the Jeffcott example without contact reaches the closed-form unbalanc
   CHECK(lo == doctest::Approx(expected).epsilon(1e-3));  // a circular orbit ...
   CHECK(hi == doctest::Approx(expected).epsilon(1e-3));  // ... of the closed-form radius
   for (const auto& row : h.rows) CHECK(row[h.column("element.2:normal_force")] == 0.0);
+}
+
+TEST_CASE("a sweep normalised to a mode: the reference in case.toml and summary.json") {
+  // The oscillator's mode is at 20 rad/s; rate 0.5 of it per second: 18 -> 22 rad/s
+  // at 10 rad/s^2 over 0.4 s.
+  const fs::path d = scratch("sweep_mode");
+  std::string text = kOscillator;
+  text.replace(text.find("omega = 0.0"), 11,
+               "schedule = \"sweep\"\nrate = 0.5\nfrom_omega = 18.0\nto_omega = 22.0\n"
+               "reference_mode = 1");
+  text.replace(text.find("duration = 1.0"), 14, "duration = 0.4");
+  const rub::Case c = load(text, d);
+  REQUIRE(rub::run_transient_job(c, {}).exit_code == 0);
+  const Table h = read_csv(d / "out/history.csv");
+  CHECK(h.rows.back()[2] == doctest::Approx(22.0).epsilon(1e-12));
+  CHECK(h.rows[20][2] == doctest::Approx(18.0 + 10.0 * h.rows[20][0]).epsilon(1e-12));
+  const std::string s = slurp(d / "out/summary.json");
+  CHECK(s.find("\"sweep_rate\": 0.5,") != std::string::npos);
+  CHECK(number_after(s, "\"sweep_reference_omega\": ") == doctest::Approx(20.0).epsilon(1e-12));
+  CHECK(s.find("\"sweep_reference\": \"mode 1 (3.18") != std::string::npos);
+  CHECK(s.find("\"notes\": [],") != std::string::npos);
+  // The resolved case records the speed beside the mode and reloads to the same sweep.
+  const std::string resolved = slurp(d / "out/case.toml");
+  CHECK(number_after(resolved, "reference_omega = ") == doctest::Approx(20.0).epsilon(1e-12));
+  CHECK(resolved.find("reference_mode = 1") != std::string::npos);
+  rub::LoadOptions o;
+  o.purpose = rub::CasePurpose::transient;
+  const rub::Case again = rub::load_case(d / "out/case.toml", o);
+  CHECK(again.schedule->at(0.3).omega == doctest::Approx(21.0).epsilon(1e-12));
+  // With a stiffer model the recorded speed no longer holds: said, not silently re-derived.
+  o.overrides = {"model.stiffness=[[1800.0]]"};
+  CHECK_THROWS_WITH_AS(rub::load_case(d / "out/case.toml", o),
+                       doctest::Contains("disagrees with reference_mode = 1"), rub::InputError);
+}
+
+TEST_CASE("notes: a run says what it approximates, in summary.json and once on stderr") {
+  // A blade DOF coupled to a rotor DOF in K, with a modulus table on the blade:
+  // the coupling entries scale by sqrt(f_E), which the run notes.
+  const fs::path d = scratch("notes");
+  const std::string text = R"(title = "coupled blade"
+[model]
+mass = [[1.0, 0.0], [0.0, 1.0]]
+stiffness = [[2.0e4, -1.0e3], [-1.0e3, 1.0e4]]
+dofs = ["disk.x", "tip.x"]
+partitions = ["rotor", "blade1"]
+modulus = { omega = [0.0, 100.0], factor = [1.0, 0.9] }
+[speed]
+omega = 50.0
+[initial]
+displacement = { "tip.x" = 1.0e-3 }
+[timedomain]
+duration = 0.05
+)";
+  const rub::Case c = load(text, d);
+  REQUIRE(c.notes.size() == 1);
+  CHECK(c.notes[0].find("those coupling entries are scaled by sqrt(E(W)/E0)") != std::string::npos);
+  std::ostringstream err;
+  auto* old = std::cerr.rdbuf(err.rdbuf());
+  const int code = rub::run_transient_job(c, {}).exit_code;
+  std::cerr.rdbuf(old);
+  REQUIRE(code == 0);
+  const std::string said = err.str();
+  CHECK(said.find("rubtm: note: [model] modulus:") == 0);
+  CHECK(said.find("rubtm: note:", 1) == std::string::npos);  // once
+  const std::string s = slurp(d / "out/summary.json");
+  CHECK(s.find("\"notes\": [\"[model] modulus: the stiffness couples the 1 DOFs") !=
+        std::string::npos);
+  // The default partitions the factor scales are in the resolved case.
+  CHECK(slurp(d / "out/case.toml").find("partitions = [\"blade\"] }") != std::string::npos);
 }
 
 TEST_CASE("a step collapse stops the run with exit 1; what was written stays valid") {

@@ -103,3 +103,35 @@ TEST_CASE("gyroscopic from a table: node with rx, ry") {
   p.set("polar_inertia", 0.05);
   CHECK_THROWS_WITH_AS(make_element(p, flat), doctest::Contains("has no rx DOF"), InputError);
 }
+
+TEST_CASE("gyroscopic under acceleration: the moment is minus the rate of the spin momentum") {
+  // The disk's spin angular momentum in the plane is Hs = Ip Omega (ry, -rx); the
+  // element's moment must be -dHs/dt = -Ip (Omega' ry + Omega ry', -Omega' rx - Omega rx')
+  // along any motion: a central difference of Hs along a prescribed path
+  // rx = 1e-3 sin(3 t), ry = 2e-3 cos(5 t) during a spin-up Omega = 100 + 400 t.
+  const double ip = 0.3;
+  auto g = make_gyroscopic({.dof_rx = 0, .dof_ry = 1, .polar_inertia = ip});
+  auto path = [](double t) { return Eigen::Vector2d(1e-3 * std::sin(3 * t), 2e-3 * std::cos(5 * t)); };
+  auto rate = [](double t) { return Eigen::Vector2d(3e-3 * std::cos(3 * t), -1e-2 * std::sin(5 * t)); };
+  auto omega = [](double t) { return 100.0 + 400.0 * t; };
+  auto spin_momentum = [&](double t) {
+    const Eigen::Vector2d r = path(t);
+    return Eigen::Vector2d(ip * omega(t) * r[1], -ip * omega(t) * r[0]);
+  };
+  for (double t : {0.05, 0.2, 0.7}) {
+    CAPTURE(t);
+    const Step s = step_at(t, 0.0, omega(t), 400.0);
+    const Eigen::VectorXd f = force_of(*g, s, path(t), rate(t));
+    const double h = 1e-5;
+    const Eigen::Vector2d expected = -(spin_momentum(t + h) - spin_momentum(t - h)) / (2 * h);
+    CHECK((f - expected).norm() < 1e-7 * expected.norm());
+    // Without the Omega' terms the moment is off by Ip Omega' |r|: far outside the tolerance.
+    const Eigen::Vector2d steady(-ip * omega(t) * rate(t)[1], ip * omega(t) * rate(t)[0]);
+    CHECK((steady - expected).norm() > 1e-3 * expected.norm());
+  }
+  // Exact Jacobians with Omega' != 0 (dfdq = -Omega' G).
+  const Step s = step_at(0.1, 0.3, 140.0, 400.0);
+  const auto r = check_gradients(*g, s, Eigen::Vector2d(1e-3, -2e-3), Eigen::Vector2d(0.5, 0.2));
+  INFO(r.message);
+  CHECK(r.ok(1e-8));
+}

@@ -13,6 +13,7 @@
 
 #include "map_params.hpp"
 #include "rub/model/error.hpp"
+#include "rub/model/modal.hpp"
 
 using namespace rub;
 using rub::testing::MapParams;
@@ -178,7 +179,7 @@ TEST_CASE("bad [speed] tables name the key, bad files the line") {
                        InputError);
   MapParams both("[speed]");
   both.set("schedule", "sweep").set("rate", 0.035).set("from_hz", 40.0).set("to_hz", 50.0)
-      .set("duration", 2.0);
+      .set("reference_hz", 45.0).set("duration", 2.0);
   CHECK_THROWS_AS(make_schedule(both), InputError);
   MapParams kind("[speed]");
   kind.set("schedule", "wobble").set("omega", 1.0);
@@ -188,4 +189,75 @@ TEST_CASE("bad [speed] tables name the key, bad files the line") {
   CHECK_THROWS_WITH_AS(read_speed_table(file), doctest::Contains("rub_test_bad_speed.csv:4"),
                        InputError);
   std::filesystem::remove(file);
+}
+
+TEST_CASE("a linear sweep names its reference: a speed or a mode of the model, never a default") {
+  // Without a reference the rate has no meaning (the paper: "normalised to the
+  // resonance frequency"); before, it silently took the start speed.
+  MapParams none("[speed]");
+  none.set("schedule", "sweep").set("rate", 0.035).set("from_hz", 45.0).set("to_hz", 55.0);
+  CHECK_THROWS_WITH_AS(make_schedule(none),
+                       doctest::Contains("[speed] reference_hz: is required for a linear sweep"),
+                       InputError);
+  // A given speed is reported with the schedule.
+  MapParams hz("[speed]");
+  hz.set("schedule", "sweep").set("rate", 0.035).set("from_hz", 45.0).set("to_hz", 55.0)
+      .set("reference_hz", 50.0);
+  const auto given = make_schedule(hz);
+  REQUIRE(given->sweep_reference());
+  CHECK(given->sweep_reference()->omega == doctest::Approx(2 * kPi * 50.0).epsilon(1e-15));
+  CHECK(given->sweep_reference()->rate == 0.035);
+  CHECK(given->sweep_reference()->source == "reference_hz = 50");
+  CHECK(given->describe().find("0.035 /s of 314.159") != std::string::npos);
+  CHECK(!constant_speed(3.0)->sweep_reference());
+
+  // A mode: two DOFs, w = 100 and 300 rad/s; mode 2 at engine order 6 resonates at
+  // 50 rad/s, so the sweep runs at 0.035 * 50 rad/s^2 and records reference_omega.
+  std::vector<DofInfo> dofs{{"a", "x"}, {"b", "x"}};
+  Eigen::MatrixXd k = Eigen::MatrixXd::Zero(2, 2), m = Eigen::MatrixXd::Identity(2, 2);
+  k(0, 0) = 1.0e4;
+  k(1, 1) = 9.0e4;
+  const LinearModel model(m.sparseView(), k.sparseView(), DofMap(dofs));
+  MapParams mode("[speed]");
+  mode.set("schedule", "sweep").set("rate", 0.035).set("from_omega", 40.0).set("to_omega", 60.0)
+      .set("reference_mode", 2L).set("reference_order", 6.0);
+  const auto s = make_schedule(mode, &model);
+  REQUIRE(s->sweep_reference());
+  CHECK(s->sweep_reference()->omega == doctest::Approx(50.0).epsilon(1e-12));
+  CHECK(s->at(1.0).omega_dot == doctest::Approx(0.035 * 50.0).epsilon(1e-12));
+  CHECK(s->sweep_reference()->source.find("mode 2 (47.7") == 0);
+  CHECK(s->sweep_reference()->source.find("at engine order 6") != std::string::npos);
+  CHECK(mode.defaults().count("reference_omega") == 1);
+  // A resolved case carries both: they must still agree (here the model changed).
+  mode.set("reference_omega", 50.0);
+  CHECK_NOTHROW(make_schedule(mode, &model));
+  mode.set("reference_omega", 55.0);
+  CHECK_THROWS_WITH_AS(make_schedule(mode, &model),
+                       doctest::Contains("disagrees with reference_mode = 2"), InputError);
+  MapParams far("[speed]");
+  far.set("schedule", "sweep").set("rate", 0.035).set("from_omega", 40.0).set("duration", 1.0)
+      .set("reference_mode", 3L);
+  CHECK_THROWS_WITH_AS(make_schedule(far, &model), doctest::Contains("the model has 2 modes"),
+                       InputError);
+  CHECK_THROWS_WITH_AS(make_schedule(far), doctest::Contains("needs the model"), InputError);
+  // An exponential sweep is normalised to the current speed: a reference is an error.
+  MapParams e("[speed]");
+  e.set("schedule", "sweep").set("law", "exponential").set("rate", 0.035).set("from_omega", 200.0)
+      .set("to_omega", 240.0).set("reference_hz", 50.0);
+  CHECK_THROWS_WITH_AS(make_schedule(e), doctest::Contains("not used by an exponential sweep"),
+                       InputError);
+}
+
+TEST_CASE("the Campbell crossing of a speed-dependent model") {
+  // One DOF, K(W) = 1e4 (1 + W^2 / 1e4): w(W)^2 = 1e4 + W^2 (unit mass). Engine
+  // order 2: 2 W = sqrt(1e4 + W^2), W = 100 / sqrt(3).
+  std::vector<DofInfo> dofs{{"a", "x"}};
+  Eigen::MatrixXd k0 = Eigen::MatrixXd::Constant(1, 1, 1.0e4);
+  Eigen::MatrixXd k1 = Eigen::MatrixXd::Constant(1, 1, 2.0e4);
+  const LinearModel model(Eigen::MatrixXd::Identity(1, 1).sparseView(), k0.sparseView(),
+                          DofMap(dofs), SpeedStiffness{k1.sparseView(), 0.0, 100.0, {}, {}});
+  double hz = 0.0;
+  const double w = mode_crossing_speed(model, 1, 2.0, "[speed]", &hz);
+  CHECK(w == doctest::Approx(100.0 / std::sqrt(3.0)).epsilon(1e-11));
+  CHECK(hz == doctest::Approx(2.0 * w / (2 * kPi)).epsilon(1e-11));
 }

@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <limits>
 
@@ -92,6 +93,15 @@ TEST_CASE("checks of the second stiffness and the modulus table") {
   wrong.modulus_omega = {100.0, 100.0};
   wrong.modulus_factor = {1.0, 0.9};
   CHECK(contains(error_building(m, k0, two_dofs(), wrong), "speeds must increase"));
+  // The factor scales the blade partitions by default: a model without any is an error,
+  // not a factor silently applied to nothing (or to everything).
+  wrong.modulus_omega = {0.0, 100.0};
+  CHECK(contains(error_building(m, k0, two_dofs(), wrong),
+                 "scales the partitions [blade] but no DOF of the model is in them"));
+  wrong.modulus_partitions = {"rotor", "bladeX"};
+  CHECK(contains(error_building(m, k0, two_dofs(), wrong), "modulus partition 'bladeX'"));
+  wrong.modulus_partitions = {"other"};
+  CHECK_NOTHROW(LinearModel(m, k0, two_dofs(), wrong));
 }
 
 TEST_CASE("square-law K(omega) against the closed form at three speeds") {
@@ -121,7 +131,7 @@ TEST_CASE("the modulus factor interpolates its table and is held outside it") {
   const SparseMatrix m = diag({1.0, 1.0});
   const Eigen::MatrixXd k0 = (Eigen::MatrixXd(2, 2) << 10.0, -2.0, -2.0, 20.0).finished();
   const Eigen::MatrixXd k1 = (Eigen::MatrixXd(2, 2) << 12.0, -3.0, -3.0, 26.0).finished();
-  SpeedStiffness s{k1.sparseView(), 0.0, 200.0, {50.0, 100.0, 200.0}, {1.0, 0.9, 0.7}};
+  SpeedStiffness s{k1.sparseView(), 0.0, 200.0, {50.0, 100.0, 200.0}, {1.0, 0.9, 0.7}, {"all"}};
   const LinearModel model(m, k0.sparseView(), two_dofs(), s);
   CHECK(model.modulus_factor(0.0) == 1.0);
   CHECK(model.modulus_factor(75.0) == doctest::Approx(0.95).epsilon(1e-15));
@@ -130,4 +140,89 @@ TEST_CASE("the modulus factor interpolates its table and is held outside it") {
   // K(W) = f_E(W) [K0 + s(W) (K1 - K0)] at W = 150: s = 22500/40000.
   const Eigen::MatrixXd expected = 0.8 * (k0 + (22500.0 / 40000.0) * (k1 - k0));
   CHECK((Eigen::MatrixXd(model.stiffness_at(150.0)) - expected).cwiseAbs().maxCoeff() < 1e-13);
+}
+
+namespace {
+
+// A Jeffcott rotor (rotor.x, rotor.y on a shaft, 10 kg, 1e6 N/m) and one blade
+// partition of two tip DOFs (1 kg, 4e6 and 9e6 N/m, coupled by -1e6 N/m), with no
+// stiffness between them: the paper's dynamic blades, joined to the rotor only by
+// contact. K1 at 1000 rad/s stiffens the blade (centrifugal) and leaves the rotor.
+LinearModel rotor_and_blade(std::vector<std::string> partitions) {
+  const SparseMatrix m = diag({10.0, 10.0, 1.0, 1.0});
+  Eigen::MatrixXd k0 = Eigen::MatrixXd::Zero(4, 4);
+  k0(0, 0) = k0(1, 1) = 1.0e6;
+  k0.block(2, 2, 2, 2) << 4.0e6, -1.0e6, -1.0e6, 9.0e6;
+  Eigen::MatrixXd k1 = k0;
+  k1.block(2, 2, 2, 2) *= 1.21;
+  std::vector<DofInfo> d{{"rotor", "x", Partition::rotor, -1},
+                         {"rotor", "y", Partition::rotor, -1},
+                         {"tip", "x", Partition::blade, 1},
+                         {"tip", "y", Partition::blade, 1}};
+  SpeedStiffness s{k1.sparseView(), 0.0, 1000.0, {0.0, 1000.0}, {1.0, 0.81}, std::move(partitions)};
+  return LinearModel(m, k0.sparseView(), DofMap(std::move(d)), s);
+}
+
+// Natural frequencies (rad/s, ascending) of (K(omega), M).
+Eigen::VectorXd frequencies(const LinearModel& model, double omega) {
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(
+      Eigen::MatrixXd(model.stiffness_at(omega)), Eigen::MatrixXd(model.mass()));
+  return eig.eigenvalues().cwiseSqrt();
+}
+
+}  // namespace
+
+TEST_CASE("the modulus factor scales the blade partitions only: the rotor's frequencies stay") {
+  // Paper, speed-dependent blades: the interpolated blade stiffness times E(W)/E0.
+  // At 1000 rad/s: blade K = 0.81 * 1.21 K0_blade, so the blade frequencies are
+  // 0.9 * 1.1 = 0.99 of those at rest, and the rotor's (316.2 rad/s) do not move.
+  const LinearModel model = rotor_and_blade({"blade"});
+  CHECK(model.modulus_dof_count() == 2);
+  CHECK(!model.modulus_coupled());
+  CHECK(!model.modulus_scales(0));
+  CHECK(model.modulus_scales(3));
+  const Eigen::VectorXd rest = frequencies(model, 0.0), top = frequencies(model, 1000.0);
+  CHECK(rest(0) == doctest::Approx(316.2277660168379).epsilon(1e-12));
+  CHECK(rest(1) == doctest::Approx(316.2277660168379).epsilon(1e-12));
+  CHECK(top(0) == doctest::Approx(rest(0)).epsilon(1e-12));
+  CHECK(top(1) == doctest::Approx(rest(1)).epsilon(1e-12));
+  CHECK(top(2) == doctest::Approx(0.99 * rest(2)).epsilon(1e-12));
+  CHECK(top(3) == doctest::Approx(0.99 * rest(3)).epsilon(1e-12));
+  // Half way in the table (500 rad/s): f_E = 0.905, s = 1/4.
+  const double f = 0.905, s = 0.25;
+  const Eigen::VectorXd mid = frequencies(model, 500.0);
+  CHECK(mid(0) == doctest::Approx(rest(0)).epsilon(1e-12));
+  CHECK(mid(3) == doctest::Approx(std::sqrt(f * (1.0 + 0.21 * s)) * rest(3)).epsilon(1e-12));
+
+  // The same table on "all" (the behaviour before partitions): the rotor moves too.
+  const LinearModel all = rotor_and_blade({"all"});
+  CHECK(frequencies(all, 1000.0)(0) == doctest::Approx(0.9 * rest(0)).epsilon(1e-12));
+  // Naming the rotor instead: only the rotor moves (the square law still stiffens the blade).
+  const LinearModel rotor = rotor_and_blade({"rotor"});
+  const Eigen::VectorXd r = frequencies(rotor, 1000.0);
+  CHECK(r(0) == doctest::Approx(0.9 * rest(0)).epsilon(1e-12));
+  CHECK(r(3) == doctest::Approx(1.1 * rest(3)).epsilon(1e-12));
+  // A blade by number selects it; another number selects nothing.
+  CHECK(rotor_and_blade({"blade1"}).modulus_dof_count() == 2);
+  CHECK(contains(input_error_of([] { rotor_and_blade({"blade2"}); }), "no DOF of the model"));
+}
+
+TEST_CASE("couplings between a scaled and an unscaled partition scale by sqrt(f_E)") {
+  // K(W) = D K_int D: symmetric, positive definite, coupling entries * sqrt(f_E).
+  const SparseMatrix m = diag({1.0, 1.0});
+  const Eigen::MatrixXd k0 = (Eigen::MatrixXd(2, 2) << 10.0, -4.0, -4.0, 20.0).finished();
+  std::vector<DofInfo> d{{"disk", "x", Partition::rotor, -1}, {"tip", "x", Partition::blade, 3}};
+  SpeedStiffness s{k0.sparseView(), 0.0, 1.0, {0.0, 100.0}, {1.0, 0.64}, {"blade"}};
+  const LinearModel model(m, k0.sparseView(), DofMap(std::move(d)), s);
+  CHECK(model.modulus_coupled());
+  const Eigen::MatrixXd k = Eigen::MatrixXd(model.stiffness_at(100.0));
+  CHECK(k(0, 0) == doctest::Approx(10.0).epsilon(1e-15));
+  CHECK(k(1, 1) == doctest::Approx(0.64 * 20.0).epsilon(1e-15));
+  CHECK(k(0, 1) == doctest::Approx(0.8 * -4.0).epsilon(1e-15));
+  CHECK(k(1, 0) == doctest::Approx(0.8 * -4.0).epsilon(1e-15));
+  // add_stiffness_product is the same operator.
+  const Eigen::Vector2d q(0.3, -1.7);
+  Eigen::VectorXd out = Eigen::VectorXd::Constant(2, 1.0);
+  model.add_stiffness_product(100.0, q, out);
+  CHECK((out - (Eigen::Vector2d::Ones() + k * q)).cwiseAbs().maxCoeff() < 1e-13);
 }

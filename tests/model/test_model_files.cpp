@@ -95,8 +95,12 @@ TEST_CASE("a second stiffness and a modulus table make K(omega)") {
   ModelFiles g = files_of("chain4_m.mtx", "chain4_k.mtx", "", "", "chain4_dofs.csv");
   g.modulus_omega = {0.0, 100.0};
   g.modulus_factor = {1.0, 0.9};
+  g.modulus_partitions = {"rotor"};  // the chain has no blade partition: rows 101.x, 101.y
   const LinearModel softened = read_model(g);
   CHECK(softened.stiffness_at(50.0).coeff(1, 1) == doctest::Approx(0.95 * 350000.0).epsilon(1e-14));
+  CHECK(softened.stiffness_at(50.0).coeff(1, 0) ==
+        doctest::Approx(std::sqrt(0.95) * -1000.0).epsilon(1e-14));
+  CHECK(softened.stiffness_at(50.0).coeff(0, 0) == 4000.0);
   CHECK(softened.stiffness_at(0.0).coeff(1, 1) == 350000.0);
 }
 

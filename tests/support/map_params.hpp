@@ -131,6 +131,13 @@ class MapParams final : public Params {
     return out;
   }
 
+  // Defaults the *_or getters took (and reference_omega a sweep resolved), as the
+  // case loader would write them into the resolved case.
+  void used_default(std::string_view key, const Value& value) const override {
+    defaults_[std::string(key)] = value;
+  }
+  const std::map<std::string, Value>& defaults() const { return defaults_; }
+
  private:
   template <class T>
   MapParams& put(const std::string& key, T value) {
@@ -172,6 +179,7 @@ class MapParams final : public Params {
   std::filesystem::path base_;
   std::map<std::string, Entry> values_;
   mutable std::set<std::string> asked_;
+  mutable std::map<std::string, Value> defaults_;
 };
 
 }  // namespace rub::testing

@@ -3,3 +3,4 @@ rub_add_test(test_marcher_nonlinear SOURCES test_marcher_nonlinear.cpp LIBS rub:
 rub_add_test(test_marcher_sparse SOURCES test_marcher_sparse.cpp LIBS rub::timedomain)
 rub_add_test(test_step_control SOURCES test_step_control.cpp LIBS rub::timedomain)
 rub_add_test(test_marcher_contacts SOURCES test_marcher_contacts.cpp LIBS rub::timedomain)
+rub_add_test(test_spin_up SOURCES test_spin_up.cpp LIBS rub::timedomain)

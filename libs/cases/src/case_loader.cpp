@@ -157,11 +157,16 @@ Case build_case(toml::table& root, CaseContext& ctx, const std::filesystem::path
   c.model = build_model(top.child("model"));
   const LinearModel& model = *c.model;
   const Index n = model.size();
+  if (model.modulus_coupled())
+    c.notes.push_back(
+        "[model] modulus: the stiffness couples the " + std::to_string(model.modulus_dof_count()) +
+        " DOFs the modulus factor scales to the others; those coupling entries are scaled by "
+        "sqrt(E(W)/E0) (K(W) = D K_int(W) D, D = sqrt(E(W)/E0) on the scaled DOFs)");
 
   if (top.has("damping")) c.damping = make_damping(top.child("damping"), model);
 
   // [speed] is required: it also sets theta(t) for harmonic forces.
-  c.schedule = make_schedule(top.child("speed"));
+  c.schedule = make_schedule(top.child("speed"), &model);
 
   c.q0 = Eigen::VectorXd::Zero(n);
   c.v0 = Eigen::VectorXd::Zero(n);

@@ -11,6 +11,7 @@
 #include "json.hpp"
 #include "rub/cases/output_folder.hpp"
 #include "rub/cases/point_file.hpp"
+#include "rub/cases/run_notes.hpp"
 #include "rub/cases/version.hpp"
 #include "rub/harmonic/continuation.hpp"
 #include "rub/harmonic/solution.hpp"
@@ -101,7 +102,8 @@ class FrfWriter {
 // (stability = "none", or Hill's method above hill_max_size or failed); frf.csv's
 // `stable` reads 1 there.
 void write_summary(const Case& c, const HarmonicSummary& s, double wall,
-                   const std::filesystem::path& dir, int samples, long unknown = 0) {
+                   const std::filesystem::path& dir, int samples, const RunNotes& notes,
+                   long unknown = 0) {
   AtomicFile file(dir / "summary.json");
   {
     std::ostream& out = file.stream();
@@ -125,6 +127,7 @@ void write_summary(const Case& c, const HarmonicSummary& s, double wall,
         << "  \"reached_end\": " << (s.reached_end ? "true" : "false") << ",\n"
         << "  \"harmonics\": " << c.harmonic.harmonics << ",\n"
         << "  \"samples\": " << samples << ",\n"
+        << "  \"notes\": " << notes.json() << ",\n"
         << "  \"title\": " << json_string(c.title) << ",\n"
         << "  \"case\": "
         << json_string(std::filesystem::absolute(c.file).lexically_normal().string()) << ",\n"
@@ -149,7 +152,9 @@ HarmonicJobResult run_harmonic_job(const Case& c, const HarmonicJobOptions& opti
   running.status = "running";
   running.message = "the run is in progress";
   const int samples = resolved_samples(c.harmonic, c.all_elements());
-  write_summary(c, running, 0.0, dir, samples);
+  RunNotes notes("rubhb", options.quiet, c.notes);
+  notes.print_new(std::cerr);
+  write_summary(c, running, 0.0, dir, samples, notes);
 
   const bool show = options.progress && !options.quiet;
   const double span = c.harmonic.to_omega - c.harmonic.from_omega;
@@ -170,13 +175,14 @@ HarmonicJobResult run_harmonic_job(const Case& c, const HarmonicJobOptions& opti
   if (show) std::printf("\n");
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   summary.wall_time_s = wall;
-  write_summary(c, summary, wall, dir, samples, unknown);
-  if (unknown > 0 && c.harmonic.stability != StabilityMethod::none && !options.quiet)
-    std::fprintf(stderr,
-                 "rubhb: note: the stability of %ld of %ld points was not computed (Hill's method "
-                 "is skipped above [harmonic] hill_max_size = %d unknowns, or failed; try "
-                 "stability = \"shooting\" or \"both\"); frf.csv reads stable = 1 there\n",
-                 unknown, frf.rows(), c.harmonic.hill_max_size);
+  if (unknown > 0 && c.harmonic.stability != StabilityMethod::none)
+    notes.add("the stability of " + std::to_string(unknown) + " of " + std::to_string(frf.rows()) +
+              " points was not computed (Hill's method is skipped above [harmonic] "
+              "hill_max_size = " + std::to_string(c.harmonic.hill_max_size) +
+              " unknowns, or failed; try stability = \"shooting\" or \"both\"); frf.csv reads "
+              "stable = 1 there");
+  notes.print_new(std::cerr);
+  write_summary(c, summary, wall, dir, samples, notes, unknown);
 
   HarmonicJobResult result;
   result.summary = summary;

@@ -8,7 +8,8 @@
 //          Assembled by rub::read_model (rub/model/model_files.hpp).
 // Speed-dependent stiffness: stiffness1 (as mass and stiffness, stiffness1_name),
 //          omega0 (rad/s, default 0), omega1 (rad/s); optional
-//          modulus = { omega = [...], factor = [...] } (E(W)/E0), also without stiffness1.
+//          modulus = { omega = [...], factor = [...], partitions = ["blade"] } (E(W)/E0 on
+//          the named partitions, default every blade partition), also without stiffness1.
 // Inline and file matrices are not mixed in one model.
 
 #include "model_section.hpp"
@@ -68,11 +69,22 @@ std::filesystem::path existing_file(const TomlParams& m, const std::string& key)
   return p;
 }
 
-void read_modulus(const TomlParams& m, std::vector<double>* omega, std::vector<double>* factor) {
+void read_modulus(const TomlParams& m, std::vector<double>* omega, std::vector<double>* factor,
+                  std::vector<std::string>* partitions) {
   if (!m.has("modulus")) return;
   const TomlParams mod = m.child("modulus");
   *omega = mod.numbers("omega");
   *factor = mod.numbers("factor");
+  if (!mod.has("partitions")) mod.raw()->insert("partitions", toml::array{"blade"});
+  *partitions = mod.strings("partitions");
+  if (partitions->empty()) throw mod.error("partitions", "must name at least one partition");
+  for (const std::string& name : *partitions) {
+    int blade = -1;
+    if (name != "all" && (name.empty() || !parse_partition(name, &blade)))
+      throw mod.error("partitions", "'" + name +
+                                        "': expected all, blade (every blade), blade<k>, rotor, "
+                                        "casing or other");
+  }
   if (omega->size() != factor->size() || omega->empty())
     throw mod.error("factor", "must have one entry per speed in omega");
   for (size_t i = 0; i < factor->size(); ++i) {
@@ -112,7 +124,7 @@ std::unique_ptr<LinearModel> file_model(const TomlParams& m) {
     for (const char* key : {"omega0", "omega1", "stiffness1_name"})
       if (m.has(key)) throw m.error(key, "only meaningful with stiffness1 (a second stiffness)");
   }
-  read_modulus(m, &f.modulus_omega, &f.modulus_factor);
+  read_modulus(m, &f.modulus_omega, &f.modulus_factor, &f.modulus_partitions);
   f.source = m.locate_table() + ": [model]";
   try {
     return std::make_unique<LinearModel>(read_model(f));
@@ -185,7 +197,7 @@ std::unique_ptr<LinearModel> build_model(const TomlParams& m) {
 
   std::optional<SpeedStiffness> speed;
   SpeedStiffness s;
-  read_modulus(m, &s.modulus_omega, &s.modulus_factor);
+  read_modulus(m, &s.modulus_omega, &s.modulus_factor, &s.modulus_partitions);
   if (m.has("stiffness1")) {
     s.k1 = matrix(m, "stiffness1");
     if (s.k1.rows() != mass.rows())

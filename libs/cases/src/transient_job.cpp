@@ -13,6 +13,7 @@
 #include "rub/cases/fft.hpp"
 #include "rub/cases/output_folder.hpp"
 #include "rub/cases/point_file.hpp"
+#include "rub/cases/run_notes.hpp"
 #include "rub/cases/version.hpp"
 #include "rub/model/error.hpp"
 #include "wear_writer.hpp"
@@ -52,8 +53,21 @@ std::string contact_counts_json(const Case& c, const MarcherSummary& s) {
   return out;
 }
 
+// The speed schedule and, for a linear sweep, the reference its rate is normalised to.
+std::string speed_fields(const SpeedSchedule& schedule) {
+  std::string out = "  \"speed_schedule\": " + json_string(schedule.describe()) + ",\n";
+  if (const auto ref = schedule.sweep_reference()) {
+    out += "  \"sweep_rate\": " + json_number(ref->rate) + ",\n";
+    out += "  \"sweep_reference_omega\": " + json_number(ref->omega) + ",\n";
+    out += "  \"sweep_reference_hz\": " + json_number(ref->omega / (2.0 * M_PI)) + ",\n";
+    out += "  \"sweep_reference\": " + json_string(ref->source) + ",\n";
+  }
+  return out;
+}
+
 void write_summary(const Case& c, const MarcherSummary& s, double wall, long rows,
-                   const std::filesystem::path& dir, const std::string& liners = "") {
+                   const RunNotes& notes, const std::filesystem::path& dir,
+                   const std::string& liners = "") {
   AtomicFile file(dir / "summary.json");
   {
     std::ostream& out = file.stream();
@@ -70,6 +84,8 @@ void write_summary(const Case& c, const MarcherSummary& s, double wall, long row
         << "  \"t_end\": " << json_number(s.t_end) << ",\n"
         << "  \"duration\": " << json_number(c.duration) << ",\n"
         << "  \"history_rows\": " << rows << ",\n"
+        << speed_fields(*c.schedule)
+        << "  \"notes\": " << notes.json() << ",\n"
         << "  \"title\": " << json_string(c.title) << ",\n"
         << "  \"case_file\": "
         << json_string(std::filesystem::absolute(c.file).lexically_normal().string()) << ",\n"
@@ -172,7 +188,9 @@ TransientJobResult run_transient_job(const Case& c, const TransientJobOptions& o
   running.status = "running";
   running.message = "the run is in progress";
   running.t_end = marcher.time();
-  write_summary(c, running, wall_before, history.rows_written(), dir);
+  RunNotes notes("rubtm", options.quiet, c.notes);
+  notes.print_new(std::cerr);
+  write_summary(c, running, wall_before, history.rows_written(), notes, dir);
 
   Progress progress(options.progress && !options.quiet, c.duration);
   long steps_here = 0;
@@ -223,7 +241,8 @@ TransientJobResult run_transient_job(const Case& c, const TransientJobOptions& o
                    c.output.fft_start, c.output.fft_end > 0.0 ? c.output.fft_end : c.duration,
                    c.output.fft_window == "hann");
   wear.write(marcher.time(), marcher, true);
-  write_summary(c, summary, wall, history.rows_written(), dir, wear.summary_json(marcher));
+  notes.print_new(std::cerr);
+  write_summary(c, summary, wall, history.rows_written(), notes, dir, wear.summary_json(marcher));
 
   TransientJobResult result;
   result.summary = summary;

@@ -20,12 +20,18 @@ Traits Gyroscopic::traits() const {
   return t;
 }
 
-Status Gyroscopic::evaluate(const Step& step, ConstVec, ConstVec v, const History*, Vec force,
+Status Gyroscopic::evaluate(const Step& step, ConstVec q, ConstVec v, const History*, Vec force,
                             Mat* dfdq, Mat* dfdv, History*) const {
   const double g = ip_ * step.to.omega;
-  force[0] = -g * v[1];
-  force[1] = g * v[0];
-  if (dfdq) dfdq->setZero();
+  const double a = ip_ * step.to.omega_dot;
+  force[0] = -g * v[1] - a * q[1];
+  force[1] = g * v[0] + a * q[0];
+  if (dfdq) {
+    (*dfdq)(0, 0) = 0.0;
+    (*dfdq)(0, 1) = -a;
+    (*dfdq)(1, 0) = a;
+    (*dfdq)(1, 1) = 0.0;
+  }
   if (dfdv) {
     (*dfdv)(0, 0) = 0.0;
     (*dfdv)(0, 1) = -g;

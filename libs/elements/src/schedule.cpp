@@ -8,6 +8,7 @@
 
 #include "element_support.hpp"
 #include "rub/model/error.hpp"
+#include "rub/model/modal.hpp"
 #include "table_file.hpp"
 
 namespace rub {
@@ -30,19 +31,26 @@ class ConstantSpeed final : public SpeedSchedule {
 // Omega = w0 before t0, w0 + a (t - t0) on [t0, t1], w1 after; theta(0) = phase.
 class LinearRamp final : public SpeedSchedule {
  public:
-  LinearRamp(double w0, double w1, double t0, double duration, double phase, std::string what)
+  LinearRamp(double w0, double w1, double t0, double duration, double phase, std::string what,
+             std::optional<SweepReference> reference = std::nullopt)
       : w0_(w0), w1_(w1), t0_(t0), t1_(t0 + duration), a_((w1 - w0) / duration),
-        what_(std::move(what)) {
+        what_(std::move(what)), reference_(std::move(reference)) {
     theta_offset_ = phase - integral(0.0);
   }
+  std::optional<SweepReference> sweep_reference() const override { return reference_; }
   Instant at(double t) const override {
     const double omega = t < t0_ ? w0_ : (t < t1_ ? w0_ + a_ * (t - t0_) : w1_);
     const double omega_dot = (t >= t0_ && t < t1_) ? a_ : 0.0;
     return {t, theta_offset_ + integral(t), omega, omega_dot};
   }
   std::string describe() const override {
-    return what_ + " " + detail::format_number(w0_) + " -> " + detail::format_number(w1_) +
-           " rad/s over " + detail::format_number(t0_) + " .. " + detail::format_number(t1_) + " s";
+    std::string text = what_ + " " + detail::format_number(w0_) + " -> " +
+                       detail::format_number(w1_) + " rad/s over " + detail::format_number(t0_) +
+                       " .. " + detail::format_number(t1_) + " s";
+    if (reference_)
+      text += ", " + detail::format_number(reference_->rate) + " /s of " +
+              detail::format_number(reference_->omega) + " rad/s (" + reference_->source + ")";
+    return text;
   }
 
  private:
@@ -59,6 +67,7 @@ class LinearRamp final : public SpeedSchedule {
   double w0_, w1_, t0_, t1_, a_;
   double theta_offset_ = 0.0;
   std::string what_;
+  std::optional<SweepReference> reference_;
 };
 
 // Omega = w0 exp(r (t - t0)) on [t0, t1], held outside.
@@ -241,12 +250,16 @@ std::unique_ptr<SpeedSchedule> ramp_speed(double from_omega, double to_omega, do
 
 std::unique_ptr<SpeedSchedule> sweep_speed(double from_omega, double rate, double reference_omega,
                                            double duration, SweepLaw law, double start,
-                                           double phase) {
+                                           double phase, std::string reference_source) {
   RUB_DEMAND(duration > 0.0, "sweep duration must be > 0");
   if (law == SweepLaw::exponential)
     return std::make_unique<ExponentialSweep>(from_omega, rate, start, duration, phase);
   const double to = from_omega + rate * reference_omega * duration;
-  return std::make_unique<LinearRamp>(from_omega, to, start, duration, phase, "sweep");
+  if (reference_source.empty())
+    reference_source = "reference_omega = " + detail::format_number(reference_omega);
+  return std::make_unique<LinearRamp>(
+      from_omega, to, start, duration, phase, "sweep",
+      SweepReference{reference_omega, rate, std::move(reference_source)});
 }
 
 std::unique_ptr<SpeedSchedule> table_speed(std::vector<double> t, std::vector<double> omega,
@@ -267,7 +280,54 @@ std::unique_ptr<SpeedSchedule> read_speed_table(const std::filesystem::path& fil
   return table_speed(std::move(table.x), std::move(table.y), phase, file.string());
 }
 
-std::unique_ptr<SpeedSchedule> make_schedule(const Params& speed) {
+// The reference of a linear sweep: a speed key, or reference_mode (with
+// reference_order) resolved on the model; with both, they must agree (a resolved
+// case carries both). Records reference_omega for the resolved case.
+double sweep_reference(const Params& speed, const LinearModel* model, std::string* source) {
+  double given = 0.0;
+  const bool has_speed = read_speed(speed, "reference_", false, &given);
+  const std::string speed_key = speed.has("reference_hz")    ? "reference_hz"
+                                : speed.has("reference_rpm") ? "reference_rpm"
+                                                             : "reference_omega";
+  if (!speed.has("reference_mode")) {
+    if (speed.has("reference_order"))
+      throw speed.error("reference_order", "only meaningful with reference_mode");
+    if (!has_speed)
+      throw speed.error("reference_hz",
+                        "is required for a linear sweep: its rate is normalised to a reference "
+                        "(the paper: the resonance frequency); give reference_hz, reference_omega "
+                        "or reference_rpm, or reference_mode = k for the speed where engine order "
+                        "reference_order meets mode k of the model");
+    if (!(given > 0.0)) throw speed.error(speed_key, "the reference speed must be > 0");
+    *source = speed_key + " = " + detail::format_number(speed.number(speed_key));
+    return given;
+  }
+  const long mode = speed.integer("reference_mode");
+  if (mode < 1) throw speed.error("reference_mode", "must be >= 1 (modes counted from 1)");
+  const double order = speed.number_or("reference_order", 1.0);
+  if (!(order > 0.0) || !std::isfinite(order)) throw speed.error("reference_order", "must be > 0");
+  if (!model) throw speed.error("reference_mode", "needs the model (not available here)");
+  double hz = 0.0;
+  double omega = 0.0;
+  try {
+    omega = mode_crossing_speed(*model, static_cast<int>(mode), order, speed.where(), &hz);
+  } catch (const InputError& e) {
+    std::string what = e.what();
+    const std::string prefix = speed.where() + ": ";
+    if (what.rfind(prefix, 0) == 0) what.erase(0, prefix.size());
+    throw speed.error("reference_mode", what);
+  }
+  if (has_speed && std::abs(given - omega) > 1e-8 * omega)
+    throw speed.error(speed_key, "disagrees with reference_mode = " + std::to_string(mode) +
+                                     " (" + detail::format_number(omega) +
+                                     " rad/s now: did the model change?); give one of the two");
+  if (!has_speed) speed.used_default("reference_omega", omega);
+  *source = "mode " + std::to_string(mode) + " (" + detail::format_number(hz) +
+            " Hz) at engine order " + detail::format_number(order);
+  return omega;
+}
+
+std::unique_ptr<SpeedSchedule> make_schedule(const Params& speed, const LinearModel* model) {
   const std::string kind = speed.string_or("schedule", "constant");
   const double phase = finite_or(speed, "phase", 0.0);
   if (kind == "constant") {
@@ -292,10 +352,16 @@ std::unique_ptr<SpeedSchedule> make_schedule(const Params& speed) {
     else if (law_name != "linear") throw speed.error("law", "must be linear or exponential");
     const double rate = speed.number("rate");
     if (!(rate != 0.0) || !std::isfinite(rate)) throw speed.error("rate", "must be non-zero");
-    if (!read_speed(speed, "reference_", false, &reference)) reference = from;
-    if (law == SweepLaw::linear && !(reference > 0.0))
-      throw speed.error(speed.has("reference_hz") ? "reference_hz" : "from_hz",
-                        "the reference speed must be > 0");
+    std::string source;
+    if (law == SweepLaw::linear) {
+      reference = sweep_reference(speed, model, &source);
+    } else {
+      for (const char* key : {"reference_hz", "reference_omega", "reference_rpm", "reference_mode",
+                              "reference_order"})
+        if (speed.has(key))
+          throw speed.error(key, "is not used by an exponential sweep (its rate is a fraction of "
+                                 "the current speed)");
+    }
     const bool has_to = read_speed(speed, "to_", false, &to);
     const double start = finite_or(speed, "start", 0.0);
     if (has_to == speed.has("duration"))
@@ -316,7 +382,7 @@ std::unique_ptr<SpeedSchedule> make_schedule(const Params& speed) {
     } else {
       duration = positive(speed, "duration");
     }
-    return sweep_speed(from, r, reference, duration, law, start, phase);
+    return sweep_speed(from, r, reference, duration, law, start, phase, source);
   }
   if (kind == "table") return read_speed_table(speed.path("file"), phase);
   throw speed.error("schedule", "must be constant, ramp, sweep or table");

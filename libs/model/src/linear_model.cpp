@@ -35,6 +35,18 @@ void check_matrix(const SparseMatrix& a, const std::string& what, const std::str
                          std::to_string(it.row() + 1) + ") differ");
 }
 
+// Whether `name` (a modulus partition: all, blade, blade<k>, rotor, casing,
+// other) selects DOF d; nullopt when the name is not a partition.
+std::optional<bool> selects(const std::string& name, const DofInfo& d) {
+  if (name == "all") return true;
+  if (name == "blade") return d.partition == Partition::blade;
+  int blade = -1;
+  const auto p = parse_partition(name, &blade);
+  if (!p || name.empty()) return std::nullopt;
+  if (*p == Partition::blade) return d.partition == Partition::blade && d.blade == blade;
+  return d.partition == *p;
+}
+
 }  // namespace
 
 LinearModel::LinearModel(SparseMatrix mass, SparseMatrix stiffness, DofMap dofs,
@@ -71,7 +83,50 @@ LinearModel::LinearModel(SparseMatrix mass, SparseMatrix stiffness, DofMap dofs,
       if (i > 0 && !(w[i] > w[i - 1]))
         throw InputError(source_ + ": modulus table speeds must increase");
     }
+    scaled_.assign(static_cast<size_t>(n), 0);
+    if (!w.empty()) {
+      std::string names;
+      for (const std::string& name : speed_->modulus_partitions) {
+        names += (names.empty() ? "" : ", ") + name;
+        for (Index i = 0; i < n; ++i) {
+          const auto hit = selects(name, dofs_[i]);
+          if (!hit)
+            throw InputError(source_ + ": modulus partition '" + name +
+                             "': expected all, blade, blade<k>, rotor, casing or other");
+          if (*hit) scaled_[static_cast<size_t>(i)] = 1;
+        }
+      }
+      for (char c : scaled_) modulus_dofs_ += c;
+      if (modulus_dofs_ == 0)
+        throw InputError(source_ + ": the modulus factor scales the partitions [" + names +
+                         "] but no DOF of the model is in them (partitions come from the DOF "
+                         "map); name the partitions to scale, or \"all\" for the whole model");
+    }
+    k0_parts_ = split(stiffness_);
+    dk_parts_ = split(SparseMatrix(speed_->k1 - stiffness_));
+    modulus_coupled_ = k0_parts_[1].nonZeros() > 0 || dk_parts_[1].nonZeros() > 0;
   }
+}
+
+std::array<SparseMatrix, 3> LinearModel::split(const SparseMatrix& a) const {
+  std::array<std::vector<Eigen::Triplet<double>>, 3> t;
+  for (Index k = 0; k < a.outerSize(); ++k)
+    for (SparseMatrix::InnerIterator it(a, k); it; ++it) {
+      if (it.value() == 0.0) continue;
+      const int part = scaled_[static_cast<size_t>(it.row())] + scaled_[static_cast<size_t>(it.col())];
+      t[static_cast<size_t>(part)].emplace_back(it.row(), it.col(), it.value());
+    }
+  std::array<SparseMatrix, 3> out;
+  for (size_t p = 0; p < 3; ++p) {
+    out[p].resize(a.rows(), a.cols());
+    out[p].setFromTriplets(t[p].begin(), t[p].end());
+    out[p].makeCompressed();
+  }
+  return out;
+}
+
+bool LinearModel::modulus_scales(Index i) const {
+  return !scaled_.empty() && modulus_dofs_ > 0 && scaled_[static_cast<size_t>(i)] != 0;
 }
 
 double LinearModel::square_law_weight(double omega) const {
@@ -96,8 +151,30 @@ double LinearModel::modulus_factor(double omega) const {
 SparseMatrix LinearModel::stiffness_at(double omega) const {
   if (!speed_) return stiffness_;
   const double s = square_law_weight(omega);
-  SparseMatrix k = (1.0 - s) * stiffness_ + s * speed_->k1;
-  return modulus_factor(omega) * k;
+  const double f = modulus_factor(omega);
+  const double c[3] = {1.0, std::sqrt(f), f};
+  SparseMatrix k(size(), size());
+  for (size_t p = 0; p < 3; ++p) {
+    if (k0_parts_[p].nonZeros() > 0) k += c[p] * k0_parts_[p];
+    if (dk_parts_[p].nonZeros() > 0 && s != 0.0) k += (c[p] * s) * dk_parts_[p];
+  }
+  k.makeCompressed();
+  return k;
+}
+
+void LinearModel::add_stiffness_product(double omega, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                        Eigen::Ref<Eigen::VectorXd> out) const {
+  if (!speed_) {
+    out.noalias() += stiffness_ * q;
+    return;
+  }
+  const double s = square_law_weight(omega);
+  const double f = modulus_factor(omega);
+  const double c[3] = {1.0, std::sqrt(f), f};
+  for (size_t p = 0; p < 3; ++p) {
+    if (k0_parts_[p].nonZeros() > 0) out.noalias() += c[p] * (k0_parts_[p] * q);
+    if (dk_parts_[p].nonZeros() > 0 && s != 0.0) out.noalias() += (c[p] * s) * (dk_parts_[p] * q);
+  }
 }
 
 }  // namespace rub

@@ -181,4 +181,43 @@ Modes modal_analysis(const SparseMatrix& mass, const SparseMatrix& stiffness,
   return sparse_modes(mass, stiffness, wanted, options.shift);
 }
 
+double mode_crossing_speed(const LinearModel& model, int mode, double order,
+                           const std::string& where, double* frequency_hz) {
+  if (mode < 1 || mode > model.size())
+    throw InputError(where + ": mode " + std::to_string(mode) + ": the model has " +
+                     std::to_string(model.size()) + " modes (counted from 1)");
+  if (!(order > 0.0) || !std::isfinite(order))
+    throw InputError(where + ": engine order must be > 0");
+  ModalOptions options;
+  options.modes = model.size() <= options.dense_limit ? 0 : mode;
+  auto frequency = [&](double omega) {
+    const Modes m = modal_analysis(model.mass(), model.stiffness_at(omega), options);
+    if (m.omega.size() < mode)
+      throw InputError(where + ": the modal analysis found fewer than " + std::to_string(mode) +
+                       " modes");
+    return m.omega(mode - 1);
+  };
+  double w = frequency(0.0);
+  double omega = w / order;
+  if (model.speed_dependent()) {
+    bool converged = false;
+    for (int i = 0; i < 100 && !converged; ++i) {
+      w = frequency(omega);
+      const double next = w / order;
+      converged = std::abs(next - omega) <= 1e-12 * std::max(std::abs(next), 1e-300);
+      omega = next;
+    }
+    if (!converged)
+      throw InputError(where + ": mode " + std::to_string(mode) + " and engine order " +
+                       std::to_string(order) +
+                       ": no crossing found (the fixed-point iteration Omega = w_k(Omega) / "
+                       "order did not converge in 100 steps)");
+  }
+  if (!(omega > 0.0))
+    throw InputError(where + ": mode " + std::to_string(mode) +
+                     " is a rigid-body mode (zero frequency): it has no resonance speed");
+  if (frequency_hz) *frequency_hz = w / (2.0 * std::numbers::pi);
+  return omega;
+}
+
 }  // namespace rub

@@ -175,10 +175,11 @@ LinearModel read_model(const ModelFiles& files) {
   std::optional<SpeedStiffness> speed;
   if (reads.size() == 3) {
     speed = SpeedStiffness{place(reads[2], dofs, dofs_name), files.omega0, files.omega1,
-                           files.modulus_omega, files.modulus_factor};
+                           files.modulus_omega, files.modulus_factor, files.modulus_partitions};
   } else if (!files.modulus_omega.empty() || !files.modulus_factor.empty()) {
     // Modulus factor only: K1 = K0 makes the square law inert, K(W) = f_E(W) K0.
-    speed = SpeedStiffness{stiffness, 0.0, 1.0, files.modulus_omega, files.modulus_factor};
+    speed = SpeedStiffness{stiffness, 0.0, 1.0, files.modulus_omega, files.modulus_factor,
+                           files.modulus_partitions};
   }
   return LinearModel(std::move(mass), std::move(stiffness), std::move(dofs), std::move(speed),
                      source);

@@ -67,11 +67,7 @@ LinearPart::LinearPart(const LinearModel& model, std::vector<ElementSlot>& slots
   speed_dependent_ = structure_.speed_dependent();
   c_const_ = structure_.folded_damping();
   k_const_ = structure_.folded_stiffness();
-  if (!model.speed_dependent()) {
-    k_const_ = k_const_ + model.stiffness();
-  } else {
-    dk_ = model.speed_stiffness()->k1 - model.stiffness();
-  }
+  if (!model.speed_dependent()) k_const_ = k_const_ + model.stiffness();
   c_const_.makeCompressed();
   k_const_.makeCompressed();
   if (dense_) {
@@ -100,12 +96,7 @@ void LinearPart::constant_force(const Eigen::VectorXd& q, const Eigen::VectorXd&
     out.noalias() = c_const_ * v;
     out.noalias() += k_const_ * q;
   }
-  if (model_.speed_dependent()) {
-    const double fe = model_.modulus_factor(omega);
-    const double s = model_.square_law_weight(omega);
-    out.noalias() += fe * (model_.stiffness() * q);
-    out.noalias() += (fe * s) * (dk_ * q);
-  }
+  if (model_.speed_dependent()) model_.add_stiffness_product(omega, q, out);
 }
 
 void LinearPart::add_reference_force(const std::vector<ElementSlot>& slots,

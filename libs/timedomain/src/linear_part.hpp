@@ -119,7 +119,6 @@ class LinearPart {
   SparseMatrix c_const_, k_const_;  // folded elements (+ the model's K when constant)
   bool dense_ = false;              // small model: the constant matrices also dense
   Eigen::MatrixXd c_dense_, k_dense_;
-  SparseMatrix dk_;                 // K1 - K0 when the model is speed dependent
   SparseMatrix c_ref_, k_ref_;      // everything at omega_ref, for S
   bool speed_dependent_ = false;
   bool symmetric_ = true;

@@ -65,6 +65,10 @@ struct Case {
   HarmonicOptions harmonic;
   OutputSettings output;
   std::string resolved;            // the resolved case as TOML text
+  // What the case approximates or substitutes without the user asking (one
+  // sentence each); the jobs print them once on stderr and list them in
+  // summary.json "notes" (rub/cases/run_notes.hpp).
+  std::vector<std::string> notes;
 
   // Damping first, then the [[element]] tables: what the solvers get.
   std::vector<const Element*> all_elements() const;

@@ -5,6 +5,7 @@
 // ones, chosen by size.
 
 #include <Eigen/Dense>
+#include <string>
 
 #include "rub/model/linear_model.hpp"
 
@@ -30,5 +31,16 @@ Modes modal_analysis(const SparseMatrix& mass, const SparseMatrix& stiffness,
 inline Modes modal_analysis(const LinearModel& model, const ModalOptions& options = {}) {
   return modal_analysis(model.mass(), model.stiffness(), options);
 }
+
+// The rotor speed (rad/s) at which engine order `order` meets mode `mode` of the
+// model: the Campbell-diagram crossing Omega = w_k(K(Omega)) / order, with w_k the
+// k-th natural frequency (1-based, ascending, rigid-body modes included) of the
+// undamped model without its elements (no gyroscopics). For a speed-dependent
+// model it is found by fixed-point iteration (relative 1e-12); otherwise one modal
+// analysis. Throws InputError naming `where` when the model has fewer modes, the
+// mode is a rigid-body mode (w_k = 0) or the iteration does not converge in 100 steps.
+// *frequency_hz, when given, receives w_k / (2 pi) at the crossing.
+double mode_crossing_speed(const LinearModel& model, int mode, double order,
+                           const std::string& where, double* frequency_hz = nullptr);
 
 }  // namespace rub

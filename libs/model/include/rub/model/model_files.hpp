@@ -25,13 +25,15 @@ struct ModelFiles {
   std::string mass_name;            // matrix name: required for .pch, optional for .op4
   std::string stiffness_name;       //   (empty: the file's first matrix)
   std::filesystem::path dofs;       // DOF-map CSV; empty: none (only for all-.pch models)
-  // Optional speed dependence, K(W) = f_E(W) [K0 + s(W) (K1 - K0)] (linear_model.hpp).
+  // Optional speed dependence, K(W) = D [K0 + s(W) (K1 - K0)] D, D = sqrt(f_E(W)) on the
+  // modulus partitions (linear_model.hpp).
   std::filesystem::path stiffness1;  // K1 at omega1; empty: none
   std::string stiffness1_name;
   double omega0 = 0.0;                 // rad/s
   double omega1 = 0.0;                 // rad/s
   std::vector<double> modulus_omega;   // E(W)/E0 table (rad/s, increasing); with no K1
   std::vector<double> modulus_factor;  //   the model is K(W) = f_E(W) K0
+  std::vector<std::string> modulus_partitions{"blade"};  // what the factor scales
   std::string source;                  // names the model in messages (e.g. "case.toml [model]");
                                        //   empty: the matrix file names
 };
