@@ -4,6 +4,7 @@
 Usage:
     scripts/rubplot.py OUTDIR [--out PLOTDIR] [--channels a,b,...] [--title TEXT]
     scripts/rubplot.py --overlay-frf HBDIR --points TM.csv --out FILE.png [--channel LABEL]
+    scripts/rubplot.py --harmonics H.csv --out FILE.png [--title TEXT]
 
 It reads what it finds in OUTDIR (results contract v1, see ../shared/DESIGN.md):
   history.csv   -> history.png  (time histories of every channel, one panel each)
@@ -22,6 +23,9 @@ library and Debian's python3-matplotlib are used.
 
 The overlay form draws an HB curve with transient points on top (validation):
 TM.csv has columns omega and <label>:h1 (or any column named by --column).
+The harmonics form compares harmonic amplitudes of two solvers (validation):
+H.csv has a column k and, per channel, <label>:hb and <label>:tm; each channel's
+hb amplitudes are drawn as a line and its tm ones as markers, on a log scale.
 """
 
 import argparse
@@ -273,6 +277,31 @@ def overlay(args):
     return 0
 
 
+def harmonics(args):
+    header, cols = read_csv(args.harmonics)
+    if "k" not in cols:
+        print(f"rubplot: {args.harmonics} has no column k", file=sys.stderr)
+        return 1
+    labels = [h[:-3] for h in header if h.endswith(":hb") and h[:-3] + ":tm" in cols]
+    fig, ax = plt.subplots(figsize=(9, 5))
+    for i, label in enumerate(labels):
+        k = cols["k"]
+        hb = [max(v, 1e-30) for v in cols[label + ":hb"]]
+        tm = [max(v, 1e-30) for v in cols[label + ":tm"]]
+        ax.semilogy(k, hb, "-", color=f"C{i}", lw=1.0, label=f"{label} rubhb")
+        ax.semilogy(k, tm, "o", color=f"C{i}", ms=4, mfc="none", label=f"{label} rubtm")
+    ax.set_xlabel("harmonic of the rotation")
+    ax.set_ylabel("amplitude [m]")
+    ax.set_title(args.title or "harmonics: rubhb (lines) vs rubtm (markers)")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=7, ncol=2)
+    fig.tight_layout()
+    fig.savefig(args.out, dpi=110)
+    plt.close(fig)
+    print(args.out)
+    return 0
+
+
 def main(argv):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("outdir", nargs="?")
@@ -284,7 +313,12 @@ def main(argv):
     p.add_argument("--points", action="append", help="CSV of transient points (omega, label:h1)")
     p.add_argument("--channel", help="channel label for the overlay")
     p.add_argument("--column", help="harmonic column for the overlay (h1, max, ...)")
+    p.add_argument("--harmonics", help="CSV of harmonic amplitudes (k, <label>:hb, <label>:tm)")
     args = p.parse_args(argv)
+    if args.harmonics:
+        if not args.out:
+            p.error("--harmonics needs --out FILE.png")
+        return harmonics(args)
     if args.overlay_frf:
         if not args.out:
             p.error("--overlay-frf needs --out FILE.png")

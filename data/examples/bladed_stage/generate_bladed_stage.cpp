@@ -4,7 +4,7 @@
 // trailing edge), written as Matrix Market files with a DOF map:
 //   M.mtx, K.mtx  (symmetric, lower triangle, 1-based), dofs.csv
 // Usage (from the repository root):
-//   build/validation/bladed_stage/generate_bladed_stage data/examples/bladed_stage
+//   build/validation/tip_contact/generate_bladed_stage data/examples/bladed_stage
 // (the target generate_bladed_stage; a unit test checks the committed files are
 // what this program writes).
 //

@@ -11,3 +11,6 @@ add_test(NAME test_bladed_stage_model
           -DCOMMITTED=${PROJECT_SOURCE_DIR}/data/examples/bladed_stage
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_model.cmake)
 set_tests_properties(test_bladed_stage_model PROPERTIES LABELS unit)
+rub_add_suite(validation_tip_contact SOURCES test_tip_contact_hb_tm.cpp TIMEOUT 600)
+rub_add_suite(validation_tip_contact_long SOURCES test_tip_contact_hb_tm.cpp LABELS long TIMEOUT 1800)
+target_compile_definitions(validation_tip_contact_long PRIVATE RUB_LONG=1)
