@@ -52,6 +52,17 @@ struct Folder {
   Folder() {
     fs::create_directories(dir);
     std::ofstream(dir / "force.csv") << "t,force\n0.0,0.0\n1.0,10.0\n";
+    // The tables of the tip_contact liner examples.
+    std::ofstream(dir / "blade_loading.csv") << "e_m,P_N\n0.0,0.0\n1.0e-4,1.0e3\n3.0e-4,1.5e3\n";
+    std::ofstream(dir / "blade_unloading.csv") << "s_m,P_N\n0.0,0.0\n1.0e-4,1.6e3\n";
+    std::ofstream(dir / "liner_cut.csv") << "P_N,delta_m\n50.0,0.0\n450.0,4.0e-5\n";
+    std::ofstream(dir / "wipeout.csv") << "depth_m,10.0,100.0\n0.0,0.0,0.0\n1.0e-4,1.0,20.0\n";
+    std::ofstream wear(dir / "wear.csv");
+    wear << "t,element,track,cell,angle,wear\n";
+    wear.precision(17);
+    for (int j = 0; j < 72; ++j)
+      wear << "0.5,1,track," << j << "," << (j + 0.5) * 2.0 * 3.14159265358979323846 / 72 << ","
+           << 1.0e-6 * (j % 6) << "\n";
   }
   ~Folder() { fs::remove_all(dir); }
 };

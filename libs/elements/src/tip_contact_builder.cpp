@@ -6,6 +6,7 @@
 
 #include "rub/elements/contact_kernel.hpp"
 #include "rub/elements/element_declaration.hpp"
+#include "rub/elements/liner_case.hpp"
 #include "rub/elements/tip_contact.hpp"
 
 namespace rub {
@@ -163,8 +164,19 @@ std::unique_ptr<Element> build(const DeclaredParams& p) {
       throw p.error("tip_nodes", "node '" + *twice +
                                      "' appears twice (rotor, blade tip and casing nodes must differ)");
   }
-  const double k = p.number("stiffness"), mu = p.number("friction");
-  s.law = std::make_shared<PenaltyLaw>(k, mu, p.where());
+  // The normal law: the penalty k E+, or a blade_law and/or a liner (liner_case.hpp).
+  StageGeometry g;
+  g.blades = s.blades;
+  for (const TipPointParams& pt : s.points) {
+    g.names.push_back(pt.name);
+    g.radius.push_back(pt.radius);
+    g.angle.push_back(pt.angle);
+    g.axial.push_back(pt.axial);
+  }
+  g.clearance = s.clearance;
+  g.stiffness = p.has("stiffness") ? p.number("stiffness") : 0.0;
+  g.friction = p.number("friction");
+  s.law = read_tip_law(p, g);
   s.friction.sense =
       p.string("friction_sense") == "rotation" ? FrictionSense::rotation : FrictionSense::sliding;
   s.friction.slip_velocity = p.number("slip_velocity");
@@ -204,10 +216,23 @@ const ElementDeclaration& tip_contact_declaration() {
                           .meaning = "nominal radial clearance c0 at each point's station"},
                          {.name = "stiffness",
                           .kind = KeyKind::number,
+                          .fallback = decl::absent("required unless blade_law gives it"),
                           .unit = "N/m",
                           .range = decl::positive(),
                           .meaning = "contact stiffness k per point (penalty P = k E+; with dynamic "
                                      "blades the tip's contact spring, not the blade's radial stiffness)"},
+                         {.name = "blade_law",
+                          .kind = KeyKind::table,
+                          .fallback = decl::absent("none: the penalty k E+"),
+                          .meaning = "the blade radial law (Fig 3: loading/unloading curves, "
+                                     "plasticity), liner_case.hpp",
+                          .items = &blade_law_declaration()},
+                         {.name = "liner",
+                          .kind = KeyKind::table,
+                          .fallback = decl::absent("none: the bare casing"),
+                          .meaning = "an abradable liner, one track per point (eq 8, wear cells, "
+                                     "wipeout), liner_case.hpp",
+                          .items = &liner_declaration()},
                          {.name = "friction",
                           .kind = KeyKind::number,
                           .fallback = decl::value(0.0),
@@ -300,7 +325,10 @@ const ElementDeclaration& tip_contact_declaration() {
                           "a rotor node or tip nodes (or both)",
                           "rotor, tip and casing nodes all differ"},
                 .probes = "per blade k and point P: blade<k>.P.force (N), blade<k>.P.incursion (m), "
-                          "blade<k>.P.contact (0/1), blade<k>.P.friction (N)",
+                          "blade<k>.P.contact (0/1), blade<k>.P.friction (N); with a blade_law or "
+                          "liner also blade<k>.P.plastic_set (m), and with a liner "
+                          "blade<k>.P.cut (m, the liner cut depth) and blade<k>.P.track_volume "
+                          "(m^3, removed from the point's track)",
                 .examples = {
                     // Dynamic blades: two tip nodes per blade, LE/MC/TE, lean, hade, a casing node.
                     "blades = 2\nrotor = \"disk\"\ntip_nodes = [\"c1\", \"c2\", \"c3\", \"c4\"]\n"
@@ -329,7 +357,34 @@ const ElementDeclaration& tip_contact_declaration() {
                     "]",
                     "blades = 3\nrotor = \"disk\"\npoints = [{ radius = 0.3, axial = 0.01 }]\n"
                     "clearance = 2.0e-4\nstiffness = 1.0e6\n"
-                    "ring_nodes = [\"c1\", \"c2\", \"c3\"]\nring_angles = [0.0, 2.0, 4.0]"}},
+                    "ring_nodes = [\"c1\", \"c2\", \"c3\"]\nring_angles = [0.0, 2.0, 4.0]",
+                    // A Fig 3 blade law blended between two speeds, a two-track liner.
+                    "blades = 4\nrotor = \"disk\"\npoints = [\n"
+                    "  { name = \"LE\", angle = 0.05, axial = -0.01, radius = 0.3 },\n"
+                    "  { name = \"TE\", angle = -0.05, axial = 0.01, radius = 0.3 },\n]\n"
+                    "clearance = 2.0e-5\nfriction = 0.1\n"
+                    "blade_law = { kind = \"plastic\", loading = [0.0, 0.0, 1.0e-4, 1.0e3, 3.0e-4, "
+                    "1.5e3], unloading = [0.0, 0.0, 1.0e-4, 1.6e3], loading_high = [0.0, 0.0, "
+                    "1.0e-4, 1.2e3, 3.0e-4, 1.8e3], unloading_high = [0.0, 0.0, 1.0e-4, 1.9e3], "
+                    "omega_low = 50.0, omega_high = 200.0 }\n"
+                    "liner = { cells = 360, depth = 2.0e-3, cut_law = [50.0, 0.0, 450.0, 4.0e-5], "
+                    "friction_wear = 0.15, friction_casing = 0.3, density = 1500.0, width = [0.01, "
+                    "0.012], smoothing_linear = 0.5, smoothing_cubic = 0.1, consumed_depth = "
+                    "1.0e-8, tip_wear_ratio = 0.1 }",
+                    // Curves and the wipeout force from files (relative to the case file).
+                    "blades = 3\nrotor = \"disk\"\npoints = [{ radius = 0.3 }]\nclearance = 2.0e-5\n"
+                    "blade_law = { loading_file = \"blade_loading.csv\", unloading_file = "
+                    "\"blade_unloading.csv\", loading_high_file = \"blade_loading.csv\", "
+                    "unloading_high_file = \"blade_unloading.csv\", omega_high = 300.0 }\n"
+                    "liner = { cells = 72, depth = 1.0e-3, cut_law_file = \"liner_cut.csv\", "
+                    "width = 0.01, density = 1500.0, stagger = 0.3, wipeout_table = "
+                    "\"wipeout.csv\" }",
+                    // A linear blade on a frozen liner read from a rubtm wear.csv (rubhb).
+                    "blades = 3\nrotor = \"disk\"\npoints = [{ radius = 0.3 }]\nclearance = 2.0e-5\n"
+                    "blade_law = { kind = \"linear\", stiffness = 1.0e6 }\n"
+                    "liner = { cells = 72, depth = 1.0e-3, cut_stiffness = 1.0e7, threshold = 20.0, "
+                    "width = 0.01, wipeout_only = true, frozen = true, wear_file = \"wear.csv\", "
+                    "wear_time = 0.5, wear_element = 1 }"}},
       .build = build};
   return d;
 }
