@@ -14,7 +14,9 @@ It reads what it finds in OUTDIR (results contract v1, see ../shared/DESIGN.md):
   frf.csv       -> frf.png      (h1 and max amplitude against speed; stable points
                                  solid, unstable dashed; turning points marked
                                  from summary.json when present)
-  wear.csv      -> wear.png     (liner wear map: depth worn against angle)
+  wear.csv      -> wear_polar.png (the final wear map of every liner track around
+                                 the casing) and wear_developed.png (angle against
+                                 time from the snapshots, the paper's Fig 20)
   contacts.csv  -> contacts.png (contacts per revolution against time, per element,
                                  and the contact points that touched: the paper's
                                  Fig 13, secondary rubs when contacts exceed points)
@@ -205,27 +207,74 @@ def plot_frf(outdir, plotdir, channels, title):
     return made
 
 
+def read_wear(path):
+    """wear.csv (long format t,element,track,cell,angle,wear) as
+    {(element, track): {t: (angles, wears)}} with cells in order."""
+    if not os.path.exists(path):
+        return {}
+    out = {}
+    with open(path, newline="") as f:
+        r = csv.reader(f)
+        header = next(r, None)
+        if header != ["t", "element", "track", "cell", "angle", "wear"]:
+            return {}
+        for row in r:
+            t, el, track, cell, angle, wear = row
+            snaps = out.setdefault((int(el), track), {})
+            snaps.setdefault(float(t), []).append((int(cell), float(angle), float(wear)))
+    for snaps in out.values():
+        for t, rows in snaps.items():
+            rows.sort()
+            snaps[t] = ([a for _, a, _ in rows], [w for _, _, w in rows])
+    return out
+
+
 def plot_wear(outdir, plotdir, title):
-    header, cols = read_csv(os.path.join(outdir, "wear.csv"))
-    akey = next((h for h in header if h.startswith("angle")), None)
-    if not akey:
+    """wear_polar.png: the final wear map of every track around the casing;
+    wear_developed.png: angle against time from the snapshots (the paper's Fig 20)."""
+    maps = read_wear(os.path.join(outdir, "wear.csv"))
+    if not maps:
         return []
-    deg = "deg" in akey
-    fig, ax = plt.subplots(figsize=(9, 4))
-    for h in header:
-        if h != akey and not h.startswith("cell"):
-            ax.plot(cols[akey], cols[h], lw=0.8, label=h)
-    ax.set_xlabel("casing angle [deg]" if deg else "casing angle [rad]")
-    ax.set_ylabel("liner wear depth [m]")
-    ax.invert_yaxis()
-    ax.set_title(title or "liner wear map")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    made = []
+    keys = sorted(maps)
+    fig = plt.figure(figsize=(6, 6))
+    ax = fig.add_subplot(projection="polar")
+    for i, key in enumerate(keys):
+        t_end = max(maps[key])
+        a, w = maps[key][t_end]
+        um = [1e6 * x for x in w]
+        ax.plot(a + a[:1], um + um[:1], lw=1.0, color=f"C{i}",
+                label=f"element {key[0]} {key[1]} (t = {t_end:g} s)")
+    ax.set_title(title or "liner wear map [um] around the casing")
+    ax.legend(fontsize=8, loc="lower left", bbox_to_anchor=(-0.1, -0.12))
     fig.tight_layout()
-    path = os.path.join(plotdir, "wear.png")
+    path = os.path.join(plotdir, "wear_polar.png")
     fig.savefig(path, dpi=110)
     plt.close(fig)
-    return [path]
+    made.append(path)
+
+    fig, axes = plt.subplots(len(keys), 1, figsize=(9, 2.6 * len(keys) + 0.6), squeeze=False)
+    for ax, key in zip(axes[:, 0], keys):
+        times = sorted(maps[key])
+        a = maps[key][times[0]][0]
+        grid = [[1e6 * x for x in maps[key][t][1]] for t in times]
+        deg = [math.degrees(x) for x in a]
+        if len(times) > 1:
+            mesh = ax.pcolormesh(deg, times, grid, shading="nearest", cmap="viridis")
+            fig.colorbar(mesh, ax=ax, label="wear [um]")
+            ax.set_ylabel("t [s]")
+        else:
+            ax.plot(deg, grid[0], lw=0.8)
+            ax.set_ylabel("wear [um]")
+        ax.set_title(f"element {key[0]}, track {key[1]}", fontsize=9)
+    axes[-1, 0].set_xlabel("casing angle [deg]")
+    fig.suptitle(title or "developed wear map (angle against time)")
+    fig.tight_layout()
+    path = os.path.join(plotdir, "wear_developed.png")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    made.append(path)
+    return made
 
 
 def plot_contacts(outdir, plotdir, title):

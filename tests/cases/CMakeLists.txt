@@ -61,6 +61,7 @@ rub_add_test(test_contacts_writer SOURCES test_contacts_writer.cpp LIBS rub::cas
 # wear writer header).
 rub_add_test(test_wear_writer SOURCES test_wear_writer.cpp LIBS rub::cases)
 target_include_directories(test_wear_writer PRIVATE ${PROJECT_SOURCE_DIR}/libs/cases/src)
+target_compile_definitions(test_wear_writer PRIVATE RUB_EXAMPLES_DIR="${_examples}")
 
 # results.h5 read back with h5py against the CSV tables (skipped without python3-h5py).
 add_test(NAME test_results_h5

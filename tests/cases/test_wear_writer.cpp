@@ -319,3 +319,31 @@ TEST_CASE("dominant_lobes: the harmonic of largest amplitude") {
   CHECK(rub::detail::dominant_lobes(w) == 4);
   CHECK(rub::detail::dominant_lobes(std::vector<double>(90, 0.0)) == 0);
 }
+
+TEST_CASE("the examples: wipeout only wears the liner down to the advanced casing; the liner case "
+          "cuts less") {
+  const fs::path examples = RUB_EXAMPLES_DIR;
+  const auto run = [&](const std::string& name) {
+    const fs::path d = scratch(name);
+    rub::LoadOptions o;
+    o.purpose = rub::CasePurpose::transient;
+    o.output_dir = d / "out";
+    o.overrides = {"timedomain.duration=0.25", "output.wear_interval=0.05"};
+    const rub::Case c = rub::load_case(examples / (name + ".toml"), o);
+    REQUIRE(rub::run_transient_job(c, {}).exit_code == 0);
+    return slurp(d / "out/summary.json");
+  };
+  // Wipeout only: the free cut leaves the liner at the casing's advance, v t - c0
+  // (0.4 mm/s x 0.25 s - 50 um = 50 um), on every track.
+  const std::string wipeout = run("wipeout_segment");
+  const double w_max = json_number(wipeout, "max_wear_m");
+  MESSAGE("wipeout only: deepest wear ", w_max, " m (v t - c0 = 5e-05)");
+  CHECK(w_max == doctest::Approx(4e-4 * 0.25 - 5e-5).epsilon(0.02));
+  // With the cut law and the Fig 3 blades the liner resists: less is removed.
+  const std::string liner = run("liner_segment");
+  const double v_liner = json_number(liner, "removed_volume_m3");
+  const double v_wipeout = json_number(wipeout, "removed_volume_m3");
+  MESSAGE("removed volume (track LE): liner ", v_liner, ", wipeout only ", v_wipeout, " m^3");
+  CHECK(v_liner > 0.0);
+  CHECK(v_liner < v_wipeout);
+}
