@@ -4,3 +4,4 @@ rub_add_test(test_marcher_sparse SOURCES test_marcher_sparse.cpp LIBS rub::timed
 rub_add_test(test_step_control SOURCES test_step_control.cpp LIBS rub::timedomain)
 rub_add_test(test_marcher_contacts SOURCES test_marcher_contacts.cpp LIBS rub::timedomain)
 rub_add_test(test_spin_up SOURCES test_spin_up.cpp LIBS rub::timedomain)
+rub_add_test(test_damping_at_speed SOURCES test_damping_at_speed.cpp LIBS rub::timedomain)

@@ -191,6 +191,19 @@ Case build_case(toml::table& root, CaseContext& ctx, const std::filesystem::path
     }
   bind_timedomain(top.child("timedomain"), options.purpose, &c.timedomain, &c.duration);
   bind_harmonic(top.child("harmonic"), c.schedule->at(0.0).omega, &c.harmonic);
+  if (model.speed_dependent() && !c.damping.empty()) {
+    std::ostringstream refresh;
+    refresh << c.timedomain.omega_refresh;
+    const bool current = c.damping[0]->traits().speed == SpeedDependence::refreshed;
+    c.notes.push_back(
+        current ? "[damping] stiffness = \"current\": C(W) is rebuilt from K(W) at each rubhb "
+                  "point; rubtm holds it at the speed of its factorised matrices, rebuilt when W "
+                  "moves by more than [timedomain] omega_refresh = " +
+                      refresh.str() + " of itself"
+                : "[damping]: C is built from K0, the model's stiffness at omega0, and kept at "
+                  "every speed while K(W) changes (its ratios drift with the frequencies); "
+                  "stiffness = \"current\" rebuilds it from K(W)");
+  }
   bind_output(top.child("output"), stem, &c);
 
   top.check_unknown();

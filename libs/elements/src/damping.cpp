@@ -71,29 +71,16 @@ bool LinearDamping::linear_matrices(double, std::vector<Triplet>* damping,
   return true;
 }
 
-std::unique_ptr<LinearDamping> make_rayleigh_damping(const RayleighParams& p,
-                                                     const LinearModel& model) {
-  const std::string where = p.where.empty() ? "[damping]" : p.where;
-  detail::require_non_negative(where, "rayleigh", "rayleigh.alpha", p.alpha);
-  detail::require_non_negative(where, "rayleigh", "rayleigh.beta", p.beta);
-  SparseMatrix c = p.alpha * model.mass() + p.beta * model.stiffness();
-  return std::make_unique<LinearDamping>(
-      c, "Rayleigh damping (alpha = " + detail::format_number(p.alpha) +
-             ", beta = " + detail::format_number(p.beta) + ")");
+SparseMatrix rayleigh_matrix(const RayleighParams& p, const SparseMatrix& m, const SparseMatrix& k) {
+  return p.alpha * m + p.beta * k;
 }
 
-std::unique_ptr<LinearDamping> make_modal_damping(const ModalDampingParams& p,
-                                                  const LinearModel& model) {
+SparseMatrix modal_matrix(const ModalDampingParams& p, const SparseMatrix& m_sparse,
+                          const SparseMatrix& k_sparse) {
   const std::string where = p.where.empty() ? "[damping]" : p.where;
-  if (p.ratios.empty()) throw InputError(where + " modal: give a ratio or a list of ratios");
-  for (double z : p.ratios) detail::require_non_negative(where, "modal", "modal", z);
-  const Index n = model.size();
-  if (n > kModalDenseLimit)
-    throw InputError(where + " modal: the model has " + std::to_string(n) +
-                     " DOFs; modal damping is dense and limited to " +
-                     std::to_string(kModalDenseLimit) + " (use rayleigh)");
-  const Eigen::MatrixXd m = Eigen::MatrixXd(model.mass());
-  const Eigen::MatrixXd k = Eigen::MatrixXd(model.stiffness());
+  const Index n = m_sparse.rows();
+  const Eigen::MatrixXd m = Eigen::MatrixXd(m_sparse);
+  const Eigen::MatrixXd k = Eigen::MatrixXd(k_sparse);
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(k, m);
   if (eig.info() != Eigen::Success)
     throw InputError(where + " modal: the eigenproblem of the model failed");
@@ -111,11 +98,92 @@ std::unique_ptr<LinearDamping> make_modal_damping(const ModalDampingParams& p,
   Eigen::MatrixXd c = mphi * d.asDiagonal() * mphi.transpose();
   c = 0.5 * (c + c.transpose()).eval();
   const double largest = c.cwiseAbs().maxCoeff();
-  SparseMatrix cs = c.sparseView(1.0, 1e-14 * largest);
+  return c.sparseView(1.0, 1e-14 * largest);
+}
+
+SpeedDamping::SpeedDamping(const LinearModel& model, std::optional<RayleighParams> rayleigh,
+                           std::optional<ModalDampingParams> modal, std::string description)
+    : model_(model),
+      rayleigh_(std::move(rayleigh)),
+      modal_(std::move(modal)),
+      description_(std::move(description)) {
+  RUB_DEMAND(rayleigh_.has_value() != modal_.has_value(), "one kind of damping per element");
+  for (Index i = 0; i < model.size(); ++i) dofs_.push_back(i);
+}
+
+Traits SpeedDamping::traits() const {
+  Traits t;
+  t.linear = true;
+  t.uses_velocity = true;
+  t.speed = SpeedDependence::refreshed;
+  return t;
+}
+
+SparseMatrix SpeedDamping::matrix_at(double omega) const {
+  const SparseMatrix k = model_.stiffness_at(omega);
+  return rayleigh_ ? rayleigh_matrix(*rayleigh_, model_.mass(), k)
+                   : modal_matrix(*modal_, model_.mass(), k);
+}
+
+Status SpeedDamping::evaluate(const Step& step, ConstVec, ConstVec v, const History*, Vec force,
+                              Mat* dfdq, Mat* dfdv, History*) const {
+  const SparseMatrix c = matrix_at(step.to.omega);  // dofs() are every row, in order
+  force.noalias() = -(c * v);
+  if (dfdq) dfdq->setZero();
+  if (dfdv) *dfdv = -Eigen::MatrixXd(c);
+  return detail::finite_or_retry(force);
+}
+
+bool SpeedDamping::linear_matrices(double omega, std::vector<Triplet>* damping,
+                                   std::vector<Triplet>*) const {
+  if (!damping) return true;
+  const SparseMatrix c = matrix_at(omega);
+  for (Index k = 0; k < c.outerSize(); ++k)
+    for (SparseMatrix::InnerIterator it(c, k); it; ++it)
+      damping->emplace_back(it.row(), it.col(), it.value());
+  return true;
+}
+
+namespace {
+
+// ", from K(W)" when the damping follows the speed, "" otherwise.
+std::string follows(bool current) { return current ? ", from K(W)" : ""; }
+
+}  // namespace
+
+std::unique_ptr<Element> make_rayleigh_damping(const RayleighParams& p, const LinearModel& model) {
+  const std::string where = p.where.empty() ? "[damping]" : p.where;
+  detail::require_non_negative(where, "rayleigh", "rayleigh.alpha", p.alpha);
+  detail::require_non_negative(where, "rayleigh", "rayleigh.beta", p.beta);
+  const bool current = p.current && model.speed_dependent();
+  std::string what = "Rayleigh damping (alpha = " + detail::format_number(p.alpha) +
+                     ", beta = " + detail::format_number(p.beta) + follows(current) + ")";
+  if (current) return std::make_unique<SpeedDamping>(model, p, std::nullopt, std::move(what));
+  return std::make_unique<LinearDamping>(rayleigh_matrix(p, model.mass(), model.stiffness()),
+                                         std::move(what));
+}
+
+std::unique_ptr<Element> make_modal_damping(const ModalDampingParams& p, const LinearModel& model) {
+  const std::string where = p.where.empty() ? "[damping]" : p.where;
+  if (p.ratios.empty()) throw InputError(where + " modal: give a ratio or a list of ratios");
+  for (double z : p.ratios) detail::require_non_negative(where, "modal", "modal", z);
+  const Index n = model.size();
+  if (n > kModalDenseLimit)
+    throw InputError(where + " modal: the model has " + std::to_string(n) +
+                     " DOFs; modal damping is dense and limited to " +
+                     std::to_string(kModalDenseLimit) + " (use rayleigh)");
+  const bool current = p.current && model.speed_dependent();
   std::string what = "modal damping (";
   what += p.ratios.size() == 1 ? "ratio " + detail::format_number(p.ratios[0])
                                : std::to_string(p.ratios.size()) + " ratios";
-  return std::make_unique<LinearDamping>(cs, what + ")");
+  what += follows(current) + ")";
+  if (current) {
+    auto d = std::make_unique<SpeedDamping>(model, std::nullopt, p, std::move(what));
+    d->matrix_at(model.speed_stiffness()->omega0);  // an eigenproblem that fails does so now
+    return d;
+  }
+  return std::make_unique<LinearDamping>(modal_matrix(p, model.mass(), model.stiffness()),
+                                         std::move(what));
 }
 
 namespace {
@@ -123,7 +191,7 @@ namespace {
 const TableDeclaration& rayleigh_declaration() {
   static const TableDeclaration d{
       .name = "rayleigh",
-      .summary = "Rayleigh damping C = alpha M + beta K0",
+      .summary = "Rayleigh damping C = alpha M + beta K (K0 or K(W): [damping] stiffness)",
       .header = "damping.hpp",
       .keys = {{.name = "alpha",
                 .kind = KeyKind::number,
@@ -136,7 +204,7 @@ const TableDeclaration& rayleigh_declaration() {
                 .fallback = decl::value(0.0),
                 .unit = "s",
                 .range = decl::non_negative(),
-                .meaning = "stiffness-proportional coefficient (K0: the stiffness at omega0)"}}};
+                .meaning = "stiffness-proportional coefficient (K: see [damping] stiffness)"}}};
   return d;
 }
 
@@ -150,17 +218,28 @@ const TableDeclaration& damping_declaration() {
       .keys = {{.name = "rayleigh",
                 .kind = KeyKind::table,
                 .fallback = decl::absent("none"),
-                .meaning = "{ alpha, beta }: C = alpha M + beta K0",
+                .meaning = "{ alpha, beta }: C = alpha M + beta K (K0 or K(W): stiffness)",
                 .items = &rayleigh_declaration()},
                {.name = "modal",
                 .kind = KeyKind::number_or_numbers,
                 .fallback = decl::absent("none"),
                 .range = decl::non_negative(),
                 .constraint = "dense: models up to " + std::to_string(kModalDenseLimit) + " DOFs",
-                .meaning = "damping ratio of every mode, or ratios of the lowest modes in order"}},
-      .rules = {"rayleigh and modal may be given together (their C add)"},
+                .meaning = "damping ratio of every mode, or ratios of the lowest modes in order"},
+               {.name = "stiffness",
+                .kind = KeyKind::string,
+                .fallback = decl::value("rest"),
+                .choices = {"rest", "current"},
+                .meaning = "the K that beta K and the modes are built from: rest = K0 (the "
+                           "model's stiffness at omega0) at every speed; current = K(W) at the "
+                           "solver's speed (each rubhb point; rubtm: each refresh of its "
+                           "factorised matrices, [timedomain] omega_refresh), so the ratios "
+                           "hold at every speed of a two-speed model"}},
+      .rules = {"rayleigh and modal may be given together (their C add)",
+                "stiffness applies to both; on a model with one stiffness both values are the "
+                "same"},
       .examples = {"rayleigh = { alpha = 2.0, beta = 2.0e-5 }", "modal = [0.01, 0.02, 0.02]",
-                   "modal = 0.01"}};
+                   "modal = 0.01", "modal = 0.02\nstiffness = \"current\""}};
   return d;
 }
 
@@ -168,12 +247,14 @@ std::vector<std::unique_ptr<Element>> make_damping(const Params& damping_table,
                                                    const LinearModel& model) {
   const DeclaredParams damping(damping_table, damping_declaration(), &model);
   std::vector<std::unique_ptr<Element>> out;
+  const bool current = damping.string("stiffness") == "current";
   if (damping.has("rayleigh")) {
     const DeclaredParams r = damping.table("rayleigh");
     RayleighParams s;
     s.alpha = r.number("alpha");
     s.beta = r.number("beta");
     s.where = damping.where();
+    s.current = current;
     out.push_back(make_rayleigh_damping(s, model));
   }
   if (damping.has("modal")) {
@@ -185,6 +266,7 @@ std::vector<std::unique_ptr<Element>> make_damping(const Params& damping_table,
                                        std::to_string(kModalDenseLimit) +
                                        " DOFs; use rayleigh for this model");
     s.where = damping.where();
+    s.current = current;
     out.push_back(make_modal_damping(s, model));
   }
   return out;

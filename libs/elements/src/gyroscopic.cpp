@@ -16,6 +16,7 @@ Gyroscopic::Gyroscopic(const GyroscopicParams& p)
 Traits Gyroscopic::traits() const {
   Traits t;
   t.linear = true;
+  t.speed = SpeedDependence::exact;
   t.uses_velocity = true;
   return t;
 }

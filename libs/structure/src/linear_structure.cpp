@@ -10,8 +10,9 @@
 namespace rub {
 namespace {
 
-// Speeds at which linear elements are probed for speed dependence (rad/s).
-constexpr double kProbeSpeeds[] = {0.0, 377.0, 1234.5};
+// Speeds at which every element declared speed independent is checked at
+// construction (rad/s; debug builds check every speed asked for as well).
+constexpr double kCheckSpeeds[] = {377.0, 1234.5};
 
 Index extent(const std::vector<Triplet>& t) {
   Index n = 0;
@@ -33,6 +34,12 @@ bool nearly_equal(const std::vector<Triplet>& a, const std::vector<Triplet>& b) 
   return max_abs(SparseMatrix(ma - mb)) <= 1e-13 * scale;
 }
 
+// Stops the program (an internal error: an element's code is wrong) on a mismatch.
+void demand_declared(const std::string& mismatch) {
+  if (!mismatch.empty())
+    demand_failed("the element's declared speed dependence", __FILE__, __LINE__, mismatch);
+}
+
 bool has(std::initializer_list<ElementRole> roles, ElementRole r) {
   return std::find(roles.begin(), roles.end(), r) != roles.end();
 }
@@ -43,6 +50,7 @@ const char* role_name(ElementRole role) {
   switch (role) {
     case ElementRole::folded: return "folded";
     case ElementRole::speed_linear: return "speed_linear";
+    case ElementRole::refreshed: return "refreshed";
     case ElementRole::load: return "load";
     case ElementRole::nonlinear: return "nonlinear";
   }
@@ -56,11 +64,19 @@ SparseMatrix sparse_from_triplets(Index n, const std::vector<Triplet>& triplets)
 }
 
 bool element_is_speed_dependent(const Element& e) {
-  std::vector<Triplet> c[3], k[3];
-  for (int i = 0; i < 3; ++i) e.linear_matrices(kProbeSpeeds[i], &c[i], &k[i]);
-  for (int i = 1; i < 3; ++i)
-    if (!nearly_equal(c[0], c[i]) || !nearly_equal(k[0], k[i])) return true;
-  return false;
+  return e.traits().speed != SpeedDependence::none;
+}
+
+std::string speed_declaration_mismatch(const Element& e, double omega) {
+  const Traits t = e.traits();
+  if (!t.linear || t.has_history || t.state_independent || t.speed != SpeedDependence::none)
+    return {};
+  std::vector<Triplet> c0, k0, c, k;
+  if (!e.linear_matrices(0.0, &c0, &k0) || !e.linear_matrices(omega, &c, &k)) return {};
+  if (nearly_equal(c0, c) && nearly_equal(k0, k)) return {};
+  return e.describe() + " declares its linear matrices independent of the speed (Traits::speed = "
+         "none), but they differ at " + std::to_string(omega) + " rad/s from those at 0: "
+         "declare SpeedDependence::exact or ::refreshed";
 }
 
 ElementRole classify_element(const Element& e) {
@@ -69,7 +85,12 @@ ElementRole classify_element(const Element& e) {
   if (!t.linear || t.has_history) return ElementRole::nonlinear;
   std::vector<Triplet> c, k;
   if (!e.linear_matrices(0.0, &c, &k)) return ElementRole::nonlinear;
-  return element_is_speed_dependent(e) ? ElementRole::speed_linear : ElementRole::folded;
+  switch (t.speed) {
+    case SpeedDependence::none: return ElementRole::folded;
+    case SpeedDependence::exact: return ElementRole::speed_linear;
+    case SpeedDependence::refreshed: return ElementRole::refreshed;
+  }
+  return ElementRole::nonlinear;
 }
 
 LinearStructure::LinearStructure(const LinearModel& model, std::vector<const Element*> elements)
@@ -84,8 +105,14 @@ LinearStructure::LinearStructure(const LinearModel& model, std::vector<const Ele
                          " is not in the model (" + std::to_string(n) + " rows)");
     const ElementRole r = classify_element(*e);
     roles_.push_back(r);
-    if (r == ElementRole::folded) e->linear_matrices(0.0, &c, &k);
-    if (r == ElementRole::speed_linear) speed_dependent_ = true;
+    if (r == ElementRole::folded) {
+      e->linear_matrices(0.0, &c, &k);
+      for (double omega : kCheckSpeeds) {
+        demand_declared(speed_declaration_mismatch(*e, omega));
+      }
+    }
+    if (r == ElementRole::speed_linear || r == ElementRole::refreshed) speed_dependent_ = true;
+    if (r == ElementRole::refreshed) has_refreshed_ = true;
   }
   for (const std::vector<Triplet>* t : {&c, &k})
     for (const Triplet& x : *t)
@@ -114,23 +141,47 @@ std::vector<Index> LinearStructure::dofs_of(std::initializer_list<ElementRole> r
   return out;
 }
 
+void LinearStructure::append(ElementRole role, double omega, std::vector<Triplet>* damping,
+                             std::vector<Triplet>* stiffness) const {
+  for (size_t i = 0; i < elements_.size(); ++i)
+    if (roles_[i] == role) elements_[i]->linear_matrices(omega, damping, stiffness);
+}
+
 void LinearStructure::speed_linear_matrices(double omega, std::vector<Triplet>* damping,
                                             std::vector<Triplet>* stiffness) const {
+  append(ElementRole::speed_linear, omega, damping, stiffness);
+}
+
+void LinearStructure::refreshed_matrices(double omega, std::vector<Triplet>* damping,
+                                         std::vector<Triplet>* stiffness) const {
+  append(ElementRole::refreshed, omega, damping, stiffness);
+}
+
+void LinearStructure::check_declarations(double omega) const {
   for (size_t i = 0; i < elements_.size(); ++i)
-    if (roles_[i] == ElementRole::speed_linear)
-      elements_[i]->linear_matrices(omega, damping, stiffness);
+    if (roles_[i] == ElementRole::folded) {
+      demand_declared(speed_declaration_mismatch(*elements_[i], omega));
+    }
 }
 
 SparseMatrix LinearStructure::damping(double omega) const {
+#ifndef NDEBUG
+  check_declarations(omega);
+#endif
   std::vector<Triplet> t;
   speed_linear_matrices(omega, &t, nullptr);
+  refreshed_matrices(omega, &t, nullptr);
   if (t.empty()) return c_folded_;
   return c_folded_ + sparse_from_triplets(size(), t);
 }
 
 SparseMatrix LinearStructure::stiffness(double omega) const {
+#ifndef NDEBUG
+  check_declarations(omega);
+#endif
   std::vector<Triplet> t;
   speed_linear_matrices(omega, nullptr, &t);
+  refreshed_matrices(omega, nullptr, &t);
   SparseMatrix k = model_.stiffness_at(omega) + k_folded_;
   if (!t.empty()) k += sparse_from_triplets(size(), t);
   return k;

@@ -65,15 +65,12 @@ LinearPart::LinearPart(const LinearModel& model, std::vector<ElementSlot>& slots
     s.kind = structure_.role(i);
   }
   speed_dependent_ = structure_.speed_dependent();
-  c_const_ = structure_.folded_damping();
-  k_const_ = structure_.folded_stiffness();
-  if (!model.speed_dependent()) k_const_ = k_const_ + model.stiffness();
-  c_const_.makeCompressed();
-  k_const_.makeCompressed();
-  if (dense_) {
-    c_dense_ = Eigen::MatrixXd(c_const_);
-    k_dense_ = Eigen::MatrixXd(k_const_);
-  }
+  c_base_ = structure_.folded_damping();
+  k_base_ = structure_.folded_stiffness();
+  if (!model.speed_dependent()) k_base_ = k_base_ + model.stiffness();
+  c_base_.makeCompressed();
+  k_base_.makeCompressed();
+  if (!structure_.has_refreshed()) set_constant(0.0);  // else: set_reference() below
 
   // B: the union of the DOFs Newton iterates on, sorted.
   b_dofs_ = structure_.dofs_of({SlotKind::nonlinear, SlotKind::speed_linear});
@@ -122,9 +119,33 @@ bool LinearPart::needs_refresh(double omega, double fraction) const {
   return std::abs(omega - omega_ref_) > fraction * scale;
 }
 
+void LinearPart::set_constant(double omega) {
+  c_const_ = c_base_;
+  k_const_ = k_base_;
+  if (structure_.has_refreshed()) {
+    std::vector<Triplet> c, k;
+    structure_.refreshed_matrices(omega, &c, &k);
+    if (!c.empty()) c_const_ = c_const_ + sparse_from_triplets(n_, c);
+    if (!k.empty()) k_const_ = k_const_ + sparse_from_triplets(n_, k);
+    c_const_.makeCompressed();
+    k_const_.makeCompressed();
+  }
+  if (dense_) {
+    c_dense_ = Eigen::MatrixXd(c_const_);
+    k_dense_ = Eigen::MatrixXd(k_const_);
+  }
+}
+
 void LinearPart::set_reference(double omega, std::vector<ElementSlot>& slots) {
+#ifndef NDEBUG
+  structure_.check_declarations(omega);  // a folded element that changes at omega stops here
+#endif
   omega_ref_ = omega;
   ++generation_;
+  if (structure_.has_refreshed() && (generation_ == 1 || omega != constant_omega_)) {
+    set_constant(omega);
+    constant_omega_ = omega;
+  }
   c_ref_ = c_const_;
   k_ref_ = k_const_;
   if (model_.speed_dependent()) k_ref_ = k_ref_ + model_.stiffness_at(omega);

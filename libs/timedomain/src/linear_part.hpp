@@ -6,6 +6,9 @@
 // LinearStructure (libs/structure, rub/structure/linear_structure.hpp):
 //  - folded: linear elements whose matrices do not depend on the speed (damping):
 //    their C and K join the model's, exactly, once and for all;
+//  - refreshed: linear elements whose matrices change with omega and that the
+//    solvers take at their reference speed (damping built from K(W)): their C, K at
+//    omega_ref join the constant ones, rebuilt when omega_ref moves (held between);
 //  - speed_linear: linear elements whose matrices change with omega (gyroscopics):
 //    their C, K at a reference speed omega_ref join the factorised matrix, and the
 //    difference from the exact force (evaluate() at the step's speed) is handled
@@ -85,7 +88,8 @@ class LinearPart {
   bool model_speed_dependent() const { return model_.speed_dependent(); }
   bool speed_dependent() const { return speed_dependent_; }
 
-  // Linear force of the model and the folded elements at speed omega:
+  // Linear force of the model, the folded elements at speed omega and the
+  // refreshed ones at omega_ref:
   // out = C_c v + K_c q + K_model(omega) q (exact).
   void constant_force(const Eigen::VectorXd& q, const Eigen::VectorXd& v, double omega,
                       Eigen::VectorXd& out) const;
@@ -116,7 +120,13 @@ class LinearPart {
   Index n_ = 0;
   LinearStructure structure_;
   std::vector<Index> b_dofs_;
-  SparseMatrix c_const_, k_const_;  // folded elements (+ the model's K when constant)
+  // Rebuilds c_const_, k_const_ (and their dense copies) with the refreshed
+  // elements at omega.
+  void set_constant(double omega);
+
+  SparseMatrix c_base_, k_base_;    // folded elements (+ the model's K when constant)
+  SparseMatrix c_const_, k_const_;  // c_base_, k_base_ + the refreshed elements at omega_ref
+  double constant_omega_ = 0.0;     // the speed c_const_, k_const_ were built at
   bool dense_ = false;              // small model: the constant matrices also dense
   Eigen::MatrixXd c_dense_, k_dense_;
   SparseMatrix c_ref_, k_ref_;      // everything at omega_ref, for S

@@ -237,7 +237,7 @@ void Marcher::Impl::accept(const Step& step, double t_next, bool quiet,
   v = vn;
   a = an;
   for (ElementSlot& e : slots) {
-    if (e.kind == SlotKind::folded) continue;
+    if (e.kind == SlotKind::folded || e.kind == SlotKind::refreshed) continue;
     if (e.committed && e.trial) std::swap(e.committed, e.trial);
     if (e.kind == SlotKind::load) continue;
     e.f_committed = e.f;

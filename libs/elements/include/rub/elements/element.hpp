@@ -47,8 +47,20 @@ struct Step {
 // never work. Nothing throws through a Newton iteration.
 enum class Status { ok, retry, fatal };
 
+// How a linear element's matrices change with the rotor speed W (issue 16 item 3).
+// Declared by the element, never guessed: LinearStructure (libs/structure), the one
+// classification both solvers use, reads it, and stops on an element declared
+// `none` whose linear_matrices() change with W (debug builds: at every speed used).
+enum class SpeedDependence : unsigned char {
+  none,       // linear_matrices(W) the same at every W: folded once
+  exact,      // change with W; evaluate() is exact at the step's W and W' (gyroscopics)
+  refreshed,  // change with W; solvers take linear_matrices(W) at their reference
+              // speed (each HB point, the marcher's refreshes): damping from K(W)
+};
+
 struct Traits {
   bool linear = false;             // f = -C(omega) v - K(omega) q: see linear_matrices()
+  SpeedDependence speed = SpeedDependence::none;  // linear elements: see above
   bool uses_velocity = false;      // dfdv may be non-zero
   bool has_history = false;        // initial_history() is non-null
   bool smooth = true;              // C1 in q and v (false: piecewise; solvers limit steps)
