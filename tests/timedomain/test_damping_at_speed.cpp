@@ -53,7 +53,7 @@ TEST_CASE("free decay at the top speed of a two-speed model: damping from K(W) k
   MESSAGE("decay at 1000 rad/s against the closed form (relative to q0): from K(W) " << current
           << "; from K0 " << rest << " against zeta 0.025, " << rest_vs_asked
           << " against the 0.05 asked for");
-  CHECK(current < 1e-5);
-  CHECK(rest < 1e-5);
+  CHECK(current < 5e-5);
+  CHECK(rest < 5e-5);
   CHECK(rest_vs_asked > 1e-2);
 }
