@@ -55,6 +55,8 @@ constexpr std::pair<const char*, StabilityMethod> kStabilityMethods[] = {
     {"none", StabilityMethod::none}};
 constexpr std::pair<const char*, HillSorting> kHillSortings[] = {
     {"imaginary", HillSorting::imaginary}, {"symmetric", HillSorting::symmetric}};
+constexpr std::pair<const char*, HillSolver> kHillSolvers[] = {
+    {"automatic", HillSolver::automatic}, {"dense", HillSolver::dense}, {"arnoldi", HillSolver::arnoldi}};
 
 }  // namespace
 
@@ -133,7 +135,9 @@ void bind_harmonic(const TomlParams& p, double omega0, HarmonicOptions* h) {
   h->amplitude_scale = p.number_or("amplitude_scale", d.amplitude_scale);
   h->stability = choice(p, "stability", d.stability, kStabilityMethods);
   h->hill_sorting = choice(p, "hill_sorting", d.hill_sorting, kHillSortings);
+  h->hill_solver = choice(p, "hill_solver", d.hill_solver, kHillSolvers);
   h->hill_max_size = integer("hill_max_size", d.hill_max_size);
+  h->hill_eigenvalues = integer("hill_eigenvalues", d.hill_eigenvalues);
   h->shooting_steps = integer("shooting_steps", d.shooting_steps);
   h->stability_tolerance = p.number_or("stability_tolerance", d.stability_tolerance);
 

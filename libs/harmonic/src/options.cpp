@@ -64,6 +64,7 @@ void HarmonicOptions::validate() const {
     bad("max_tangent_angle", max_tangent_angle, "must be in (0, pi) rad");
   finite_non_negative("amplitude_scale", amplitude_scale);
   if (hill_max_size < 0) bad("hill_max_size", hill_max_size, "must be >= 0");
+  if (hill_eigenvalues < 2) bad("hill_eigenvalues", hill_eigenvalues, "must be >= 2");
   if (shooting_steps < 0) bad("shooting_steps", shooting_steps, "must be >= 0 (0: 16 N)");
   finite_non_negative("stability_tolerance", stability_tolerance);
 }

@@ -6,9 +6,12 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <numbers>
 #include <numeric>
 
+#include "dogleg.hpp"
+#include "hill.hpp"
 #include "rub/elements/schedule.hpp"
 #include "rub/timedomain/marcher.hpp"
 
@@ -27,61 +30,24 @@ void classify(StabilityResult* out, double period, double tolerance) {
 
 }  // namespace
 
-StabilityResult hill_stability(HarmonicSystem& system, const Eigen::VectorXd& x, double omega,
-                               const HarmonicOptions& options) {
+namespace {
+
+// hill_solver = automatic: dense up to this many unknowns n (2H + 1).
+constexpr Index kDenseHillSize = 200;
+
+// The strip |Im lambda| <= w/2 holds one copy of each Floquet exponent.
+bool in_strip(const std::complex<double>& l, double w) {
+  return std::abs(l.imag()) <= 0.5 * w * (1.0 + 1e-9);
+}
+
+StabilityResult hill_dense(const detail::HillMatrices& hm, Index n, int h,
+                           const HarmonicOptions& options) {
   StabilityResult out;
   out.method = "hill";
-  const Index n = system.model().size(), m = system.nonlinear_size();
-  const int h = system.harmonics();
-  const Index c = 2 * h + 1, dim = n * c;
-  if (dim > options.hill_max_size) {
-    out.message = "Hill's method skipped: n (2H+1) = " + std::to_string(dim) +
-                  " > hill_max_size = " + std::to_string(options.hill_max_size);
-    return out;
-  }
-  Eigen::MatrixXd jq, jv;
-  if (m > 0 && !system.nonlinear_jacobians(x, omega, &jq, &jv)) {
-    out.message = "Hill's method: " + system.message();
-    return out;
-  }
-  const double w = omega / system.nu();
-  const Eigen::MatrixXd mm = Eigen::MatrixXd(system.model().mass());
-  const Eigen::MatrixXd kk = Eigen::MatrixXd(system.linear_part().stiffness(omega));
-  const Eigen::MatrixXd cc = Eigen::MatrixXd(system.linear_part().damping(omega));
-  Eigen::MatrixXd d0 = Eigen::MatrixXd::Zero(dim, dim), d1 = d0;
-  auto blk = [n](Eigen::MatrixXd& a, Index r, Index col) { return a.block(r * n, col * n, n, n); };
-  blk(d0, 0, 0) = kk;
-  blk(d1, 0, 0) = cc;
-  for (int k = 1; k <= h; ++k) {
-    const Index a = cosine_column(k), b = sine_column(k);
-    const double kw = k * w;
-    blk(d0, a, a) = kk - kw * kw * mm;
-    blk(d0, b, b) = kk - kw * kw * mm;
-    blk(d0, a, b) = kw * cc;
-    blk(d0, b, a) = -kw * cc;
-    blk(d1, a, a) = cc;
-    blk(d1, b, b) = cc;
-    blk(d1, a, b) = 2.0 * kw * mm;
-    blk(d1, b, a) = -2.0 * kw * mm;
-  }
-  if (m > 0) {
-    // J_nl = Jq + Jv Nabla (Nabla a_l = -l w b_l, Nabla b_l = l w a_l), scattered to the full layout.
-    Eigen::MatrixXd jn = jq;
-    for (int l = 1; l <= h; ++l) {
-      jn.middleCols(cosine_column(l) * m, m) -= (l * w) * jv.middleCols(sine_column(l) * m, m);
-      jn.middleCols(sine_column(l) * m, m) += (l * w) * jv.middleCols(cosine_column(l) * m, m);
-    }
-    const auto& nl = system.nonlinear_dofs();
-    for (Index ci = 0; ci < c; ++ci)
-      for (Index i = 0; i < m; ++i)
-        for (Index cj = 0; cj < c; ++cj)
-          for (Index j = 0; j < m; ++j) {
-            const Index row = ci * n + nl[static_cast<size_t>(i)];
-            const Index col = cj * n + nl[static_cast<size_t>(j)];
-            d0(row, col) -= jn(ci * m + i, cj * m + j);
-            d1(row, col) -= jv(ci * m + i, cj * m + j);
-          }
-  }
+  const Index dim = hm.d0.rows();
+  const Eigen::MatrixXd d0(hm.d0), d1(hm.d1);
+  const Eigen::MatrixXd mm = Eigen::MatrixXd(hm.d2).topLeftCorner(n, n);
+  const Index c = 2 * h + 1;
   // Companion form: [0 I; -D2^-1 D0  -D2^-1 D1], D2 = I (x) M.
   Eigen::LLT<Eigen::MatrixXd> mlu(mm);
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * dim, 2 * dim);
@@ -119,8 +85,77 @@ StabilityResult hill_stability(HarmonicSystem& system, const Eigen::VectorXd& x,
   });
   out.exponents.resize(2 * n);
   for (Index i = 0; i < 2 * n; ++i) out.exponents[i] = lambda[order[static_cast<size_t>(i)]];
-  classify(&out, 2.0 * std::numbers::pi / w, options.stability_tolerance);
+  classify(&out, 2.0 * std::numbers::pi / hm.w, options.stability_tolerance);
   return out;
+}
+
+// The eigenvalues nearest a small real shift, nev doubled until they fill a disc
+// of radius >= w / sqrt(2) about it: every exponent of the strip with
+// Re lambda <= sigma + w/2 is then among them (|multiplier| up to e^pi).
+StabilityResult hill_arnoldi(const detail::HillMatrices& hm, Index n,
+                             const HarmonicOptions& options) {
+  StabilityResult out;
+  out.method = "hill";
+  const double w = hm.w;
+  const double target = w / std::sqrt(2.0);
+  const Index size = 2 * hm.d0.rows();
+  const int most = static_cast<int>(std::min<Index>(size - 2, 6 * n + 16));
+  int nev = std::min(std::max(options.hill_eigenvalues, 2), most);
+  double sigma = 1e-3 * w;
+  detail::ArnoldiResult r;
+  for (;;) {
+    r = detail::hill_arnoldi(hm, nev, sigma);
+    if (!r.ok && r.message.find("singular") != std::string::npos && sigma > 0.0) {
+      sigma = -2.0 * sigma;  // the shift hit an eigenvalue: move it once
+      continue;
+    }
+    if (!r.ok) {
+      out.message = "Hill's method (Arnoldi): " + r.message;
+      return out;
+    }
+    if (r.radius >= target + std::abs(sigma) || nev >= most) break;
+    nev = std::min(2 * nev, most);
+  }
+  std::vector<std::complex<double>> ex;
+  for (Index i = 0; i < r.eigenvalues.size(); ++i)
+    if (in_strip(r.eigenvalues[i], w)) ex.push_back(r.eigenvalues[i]);
+  out.exponents = Eigen::Map<const Eigen::VectorXcd>(ex.data(), static_cast<Index>(ex.size()));
+  classify(&out, 2.0 * std::numbers::pi / w, options.stability_tolerance);
+  out.message = "Hill's method (shift-invert Arnoldi): " + std::to_string(r.eigenvalues.size()) +
+                " eigenvalues nearest sigma = " + detail::scientific(sigma) + " 1/s within " +
+                detail::scientific(r.radius) + " 1/s (" + std::to_string(ex.size()) +
+                " in the strip |Im| <= w/2)";
+  if (r.radius < target + std::abs(sigma))
+    out.message +=
+        "; they do not cover the strip (radius < w/sqrt(2) = " + detail::scientific(target) +
+        "): exponents farther from sigma are not checked";
+  return out;
+}
+
+}  // namespace
+
+StabilityResult hill_stability(HarmonicSystem& system, const Eigen::VectorXd& x, double omega,
+                               const HarmonicOptions& options) {
+  StabilityResult out;
+  out.method = "hill";
+  const Index n = system.model().size();
+  const int h = system.harmonics();
+  const Index dim = n * (2 * h + 1);
+  const bool dense = options.hill_solver == HillSolver::dense ||
+                     (options.hill_solver == HillSolver::automatic && dim <= kDenseHillSize);
+  if (dense && dim > options.hill_max_size) {
+    out.message = "Hill's method skipped: n (2H+1) = " + std::to_string(dim) +
+                  " > hill_max_size = " + std::to_string(options.hill_max_size) +
+                  " (dense; hill_solver = arnoldi has no such limit)";
+    return out;
+  }
+  detail::HillMatrices hm;
+  std::string message;
+  if (!detail::hill_matrices(system, x, omega, &hm, &message)) {
+    out.message = "Hill's method: " + message;
+    return out;
+  }
+  return dense ? hill_dense(hm, n, h, options) : hill_arnoldi(hm, n, options);
 }
 
 StabilityResult shooting_stability(const HarmonicSystem& system, const Solution& s,
@@ -129,8 +164,7 @@ StabilityResult shooting_stability(const HarmonicSystem& system, const Solution&
   out.method = "shooting";
   const Index n = system.model().size();
   const double period = s.period();
-  const int steps = options.shooting_steps > 0 ? options.shooting_steps
-                                               : 16 * system.samples();
+  const int steps = options.shooting_steps > 0 ? options.shooting_steps : 16 * system.samples();
   const auto schedule = constant_speed(s.omega);
   MarcherOptions mo;
   mo.scheme = Scheme::newmark;

@@ -23,6 +23,10 @@ enum class CorrectorSolver { automatic, dense_qr, dense_normal_cholesky, sparse_
 enum class StabilityMethod { hill, shooting, both, none };
 // Which 2n of Hill's eigenvalues are the Floquet exponents (stability.hpp).
 enum class HillSorting { imaginary, symmetric };
+// Hill's eigenproblem: dense (every eigenvalue), or the eigenvalues nearest the
+// imaginary axis by shift-invert Arnoldi (sparse); automatic: dense up to
+// n (2H+1) = 200 unknowns, Arnoldi above (stability.hpp).
+enum class HillSolver { automatic, dense, arnoldi };
 
 struct HarmonicOptions {
   // Discretisation.
@@ -57,7 +61,9 @@ struct HarmonicOptions {
   // Stability of every point.
   StabilityMethod stability = StabilityMethod::hill;
   HillSorting hill_sorting = HillSorting::imaginary;  // symmetric: eigenvector centroid
-  int hill_max_size = 1200;             // Hill's method is skipped above n (2H + 1) unknowns
+  HillSolver hill_solver = HillSolver::automatic;
+  int hill_max_size = 1200;             // dense Hill is skipped above n (2H + 1) unknowns
+  int hill_eigenvalues = 16;            // Arnoldi: eigenvalues asked for first (doubled as needed)
   int shooting_steps = 0;               // fixed steps per period for shooting; 0: 16 N
   double stability_tolerance = 1e-6;    // stable when every |multiplier| <= 1 + this
 

@@ -15,6 +15,14 @@
 // non-smooth (contact) curves, where the truncated Fourier series of the
 // tangent stiffness rings and spurious exponents cross the imaginary axis.
 //
+// For more unknowns than a dense eigenproblem affords (hill_solver = arnoldi, or
+// automatic above 200 unknowns), only the eigenvalues that decide stability are
+// found: the shift-invert Arnoldi (Spectra) on the companion form, with one sparse
+// LU of D0 + sigma D1 + sigma^2 D2 (sigma = 1e-3 w), returns the eigenvalues
+// nearest sigma, their number doubled until they fill a disc of radius w/sqrt(2):
+// every exponent of the strip |Im| <= w/2 with Re <= w/2 (|mu| up to e^pi) is then
+// among them. The exponents are those in the strip (the "imaginary" criterion).
+//
 // Shooting ("shooting"): the monodromy matrix of one period, column by column
 // by finite differences of the state after one period of the time marcher
 // (Newmark average acceleration, fixed step T / shooting_steps) started from
