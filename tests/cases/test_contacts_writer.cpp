@@ -14,17 +14,14 @@
 #include "rub/cases/case.hpp"
 #include "rub/cases/transient_job.hpp"
 #include "rub/model/error.hpp"
+#include "scratch.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
 fs::path scratch(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("rub_test_contacts_" + std::to_string(getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return rub::test::scratch_dir("rub_test_contacts_", name);
 }
 
 rub::Case load(const std::string& text, const fs::path& dir) {
@@ -35,12 +32,7 @@ rub::Case load(const std::string& text, const fs::path& dir) {
   return rub::load_case(dir / "case.toml", o);
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rub::test::slurp;
 
 std::vector<std::vector<double>> rows_of(const fs::path& p, std::string* header) {
   std::ifstream in(p);

@@ -28,6 +28,7 @@
 #include "rub/cases/case.hpp"
 #include "rub/cases/output_folder.hpp"
 #include "rub/cases/transient_job.hpp"
+#include "scratch.hpp"
 #include "spawn.hpp"
 
 namespace fs = std::filesystem;
@@ -36,19 +37,10 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 fs::path scratch(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("rub_test_faults_" + std::to_string(getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return rub::test::scratch_dir("rub_test_faults_", name);
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rub::test::slurp;
 
 // history.csv as a reader sees it: a header, then whole rows of as many numbers,
 // at t = k * interval. Returns the number of rows; fails the test otherwise.

@@ -15,6 +15,7 @@
 
 #include "rub/cases/case.hpp"
 #include "rub/cases/harmonic_job.hpp"
+#include "scratch.hpp"
 
 namespace fs = std::filesystem;
 using namespace rub;
@@ -22,11 +23,7 @@ using namespace rub;
 namespace {
 
 fs::path scratch(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("rub_test_hb_job_" + std::to_string(getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return rub::test::scratch_dir("rub_test_hb_job_", name);
 }
 
 // The paper case at a constant 50 Hz with H harmonics, into `dir`.

@@ -16,25 +16,17 @@
 
 #include "rub/cases/output_folder.hpp"
 #include "rub/model/error.hpp"
+#include "scratch.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
 fs::path scratch(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("rub_test_output_" + std::to_string(getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return rub::test::scratch_dir("rub_test_output_", name);
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rub::test::slurp;
 
 std::string refusal(const fs::path& dir, const char* program) {
   try {

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <string>
 
+#include "scratch.hpp"
 #include "spawn.hpp"
 
 namespace fs = std::filesystem;
@@ -22,19 +23,10 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path scratch(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("rub_test_bounds_" + std::to_string(getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return rub::test::scratch_dir("rub_test_bounds_", name);
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rub::test::slurp;
 
 // A 1 GiB address-space limit for the children (restored after), unless a
 // sanitizer owns the address space (it reserves terabytes of shadow memory).

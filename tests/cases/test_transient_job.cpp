@@ -23,6 +23,7 @@
 #include "rub/cases/case.hpp"
 #include "rub/cases/point_file.hpp"
 #include "rub/cases/transient_job.hpp"
+#include "scratch.hpp"
 
 extern char** environ;
 namespace fs = std::filesystem;
@@ -30,11 +31,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path scratch(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("rub_test_job_" + std::to_string(getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return rub::test::scratch_dir("rub_test_job_", name);
 }
 
 rub::Case load(const std::string& text, const fs::path& dir,
@@ -75,12 +72,7 @@ Table read_csv(const fs::path& p) {
   return t;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rub::test::slurp;
 
 // The number written after `key` in `text` (NaN when the key is absent).
 double number_after(const std::string& text, const std::string& key) {

@@ -31,6 +31,7 @@
 #include "rub/elements/liner_law.hpp"
 #include "rub/elements/tip_contact.hpp"
 #include "wear_writer.hpp"
+#include "scratch.hpp"
 
 namespace fs = std::filesystem;
 
@@ -46,11 +47,7 @@ constexpr double kThreshold = 50.0, kCut = 1e7;  // cut law P0 (N), k_L (N/m)
 constexpr double kSegment = 1.0;      // rad, the segment's centre
 
 fs::path scratch(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("rub_test_wear_" + std::to_string(getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return rub::test::scratch_dir("rub_test_wear_", name);
 }
 
 std::string case_text(double duration, double dt, const std::string& output_extra) {
@@ -123,12 +120,7 @@ rub::Case load(const fs::path& dir, const std::string& text, double cut = kCut) 
   return c;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rub::test::slurp;
 
 struct WearRow {
   double t, angle, wear;
