@@ -150,7 +150,10 @@ int run(const po::variables_map& vm) {
     if (shard.second > 1) std::cerr << " (shard " << shard.first << "/" << shard.second << ")";
     std::cerr << ": " << r.ran << " ran, " << r.skipped << " complete already, " << r.failed
               << " failed, in " << r.wall_time_s << " s; ";
-    if (shard.second > 1) std::cerr << "merge the shards with rubstudy collect\n";
+    if (r.busy > 0)
+      std::cerr << r.busy << " being run by another worker, left to it; merge with rubstudy collect "
+                << "when it has finished\n";
+    else if (shard.second > 1) std::cerr << "merge the shards with rubstudy collect\n";
     else std::cerr << (s.output / "study.csv").string() << "\n";
   }
   return 0;

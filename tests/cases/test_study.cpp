@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "input_error_of.hpp"
+#include "rub/cases/output_folder.hpp"
 #include "rub/cases/study.hpp"
 #include "rub/cases/study_run.hpp"
 #include "rub/cases/study_threshold.hpp"
@@ -237,7 +238,16 @@ TEST_CASE("metrics on a wear map and tables written by the test") {
   }
   write(d / "wear.csv", wear);
   write(d / "history.csv", "t,theta,omega,disk.x\n0,0,1,0.5\n0.1,0,1,-2.0\n0.2,0,1,1.5\n0.3,0,1,");
-  write(d / "summary.json", "{\n  \"status\": \"ok\",\n  \"steps\": 1234,\n  \"flag\": true\n}\n");
+  // summary.json with members of the same name nested before the top-level ones (a
+  // text search for "steps" would find the liner's), a member name holding dots.
+  write(d / "summary.json", R"({
+  "status": "ok",
+  "liners": [{"element": 3, "steps": 5, "tracks": [{"removed_volume": 2.5e-9}]}],
+  "contact_events_per_point": {"element.3": {"LE": 7, "TE": 0}},
+  "steps": 1234,
+  "flag": true
+}
+)");
   std::vector<rub::MetricSpec> m(7);
   m[0] = metric("w", "max_wear");
   m[1] = metric("l", "lobes");
@@ -256,6 +266,16 @@ TEST_CASE("metrics on a wear map and tables written by the test") {
   CHECK(v[6] == 1.5);
   CHECK(rub::evaluate_metrics({metric("f", "failed")}, d, true, "step collapse")[0] == 1.0);
   CHECK(std::isnan(rub::evaluate_metrics({metric("s", "summary", "", "nothing")}, d, true, "ok")[0]));
+  const auto at = [&](const std::string& path) {
+    return rub::evaluate_metrics({metric("s", "summary", "", path)}, d, true, "ok")[0];
+  };
+  CHECK(at("flag") == 1.0);
+  CHECK(at("liners.0.steps") == 5);
+  CHECK(at("liners.0.tracks.0.removed_volume") == 2.5e-9);
+  CHECK(at("contact_events_per_point.element.3.LE") == 7);
+  CHECK(std::isnan(at("liners.1.steps")));   // no second liner
+  CHECK(std::isnan(at("liners")));           // not a number
+  CHECK(std::isnan(at("status")));           // a string
   CHECK(input_error_of([&] { rub::evaluate_metrics({metric("y", "max", "disk.y")}, d, true, "ok"); })
             .find("history.csv: no column 'disk.y'") != std::string::npos);
   // frf.csv (rubhb): the peak, its speed, stability.
@@ -352,6 +372,76 @@ kind = "failed"
   CHECK(merged.rows == 3);
   CHECK(merged.missing.empty());
   CHECK(without_wall_time(read(d / "sharded" / "study.csv")) == without_wall_time(csv));
+}
+
+TEST_CASE("a case another worker has claimed is left to it: no row, no overwrite, no collect") {
+  const fs::path d = scratch("busy");
+  write(d / "case.toml", kCase);
+  write(d / "study.toml", R"(
+case = "case.toml"
+output = "out"
+[list]
+keys = ["element.2.clearance"]
+rows = [[5e-5], [3e-4]]
+[[metric]]
+name = "failed"
+kind = "failed"
+)");
+  const rub::Study s = rub::read_study(d / "study.toml");
+  rub::StudyRunSummary r;
+  {
+    // "Another worker" holds case 0002 (a second open file description's flock).
+    rub::OutputLock other(rub::claim_dir(s, s.cases[1]), "rubstudy");
+    r = rub::run_study(s, {});
+  }
+  CHECK(r.ran == 1);
+  CHECK(r.busy == 1);
+  CHECK(fs::exists(rub::case_row_file(s.case_dir(s.cases[0]))));
+  CHECK_FALSE(fs::exists(rub::case_row_file(s.case_dir(s.cases[1]))));
+  CHECK_FALSE(fs::exists(d / "out" / "study.csv"));  // a partial table is not written
+  // Once released, --resume runs only that case and merges the whole table.
+  rub::StudyRunOptions resume;
+  resume.resume = true;
+  const rub::StudyRunSummary again = rub::run_study(s, resume);
+  CHECK(again.ran == 1);
+  CHECK(again.skipped == 1);
+  CHECK(again.busy == 0);
+  CHECK(lines(read(d / "out" / "study.csv")).size() == 3);
+  CHECK_FALSE(fs::exists(d / "out" / "claims"));  // claims are removed when released
+}
+
+TEST_CASE("the progress line counts done, running and failed cases and the time left; off: silent") {
+  const fs::path d = scratch("progress");
+  const fs::path file = d / "progress.txt";
+  {
+    std::FILE* out = std::fopen(file.c_str(), "w");
+    REQUIRE(out);
+    rub::StudyProgress p(true, 4, out);
+    p.skip_case();
+    p.start_case();
+    p.end_case(false);
+    p.start_case();
+    p.end_case(true);
+    p.start_case();
+    p.finish();
+    std::fclose(out);
+  }
+  const std::string text = read(file);
+  CHECK(text.find("\r  rubstudy: 1 of 4 cases done, 1 running, 0 failed   ") != std::string::npos);
+  CHECK(text.find("2 of 4 cases done, 0 running, 0 failed, about ") != std::string::npos);
+  CHECK(text.find("3 of 4 cases done, 0 running, 1 failed, about ") != std::string::npos);
+  CHECK(text.find("3 of 4 cases done, 1 running, 1 failed, about ") != std::string::npos);
+  CHECK(text.back() == '\n');
+  {
+    std::FILE* out = std::fopen(file.c_str(), "w");
+    REQUIRE(out);
+    rub::StudyProgress p(false, 4, out);
+    p.start_case();
+    p.end_case(true);
+    p.finish();
+    std::fclose(out);
+  }
+  CHECK(read(file).empty());
 }
 
 TEST_CASE("the threshold search finds the clearance at which contact starts; designs are ranked") {

@@ -157,7 +157,7 @@ OutputLock::OutputLock(const fs::path& dir, std::string_view program) : file_(di
       if (err == EWOULDBLOCK || err == EINTR) {
         const Holder now = parse_holder(read_fd(fd));  // it may have been written meanwhile
         ::close(fd);
-        throw InputError(dir.string() + ": in use by " + now.describe() +
+        throw FolderInUse(dir.string() + ": in use by " + now.describe() +
                          ": one run per output folder; wait for it to finish, stop it, or "
                          "choose another folder (-o DIR)");
       }
@@ -165,7 +165,7 @@ OutputLock::OutputLock(const fs::path& dir, std::string_view program) : file_(di
       if (holder.parsed && !(holder.host == host_name() && !process_alive(holder.pid)) &&
           holder.pid != getpid()) {
         ::close(fd);
-        throw InputError(dir.string() + ": in use by " + holder.describe() +
+        throw FolderInUse(dir.string() + ": in use by " + holder.describe() +
                          " (this file system has no flock: if that run is dead, remove " +
                          file_.string() + ")");
       }

@@ -10,6 +10,7 @@
 #include <map>
 #include <sstream>
 
+#include "json.hpp"
 #include "rub/model/error.hpp"
 
 namespace rub {
@@ -66,28 +67,13 @@ bool read_table(const std::filesystem::path& file, const std::vector<std::string
   return true;
 }
 
-// A top-level number (or true/false) of a flat JSON object such as summary.json.
+// The number (or true/false) at a dotted path of summary.json.
 double json_value(const std::filesystem::path& file, const std::string& key) {
   std::ifstream in(file);
   if (!in) return kNaN;
   std::ostringstream s;
   s << in.rdbuf();
-  const std::string text = s.str();
-  const std::string quoted = "\"" + key + "\"";
-  size_t at = 0;
-  while ((at = text.find(quoted, at)) != std::string::npos) {
-    size_t p = at + quoted.size();
-    while (p < text.size() && std::isspace(static_cast<unsigned char>(text[p]))) ++p;
-    if (p < text.size() && text[p] == ':') {
-      ++p;
-      while (p < text.size() && std::isspace(static_cast<unsigned char>(text[p]))) ++p;
-      if (text.compare(p, 4, "true") == 0) return 1.0;
-      if (text.compare(p, 5, "false") == 0) return 0.0;
-      return to_number(text.substr(p, 32));
-    }
-    at = p;
-  }
-  return kNaN;
+  return detail::json_number_at(s.str(), key).value_or(kNaN);
 }
 
 // The last snapshot of wear.csv: (element, track) -> wear by cell.

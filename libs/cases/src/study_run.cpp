@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "json.hpp"
@@ -129,6 +130,10 @@ CaseResult run_study_case(const Study& s, const std::vector<std::string>& sets,
 
 std::filesystem::path case_row_file(const std::filesystem::path& dir) { return dir / "study_row.csv"; }
 
+std::filesystem::path claim_dir(const Study& s, const StudyCase& c) {
+  return s.output / "claims" / c.id;
+}
+
 bool read_case_row(const std::filesystem::path& dir, const std::string& header,
                    const std::string& id, const std::vector<std::string>& values,
                    std::string* row) {
@@ -166,6 +171,17 @@ StudyRunSummary run_study(const Study& s, const StudyRunOptions& options) {
       sum.interrupted = true;
       break;
     }
+    // A worker claims the case for its whole run, metrics and row: two workers on
+    // one case (overlapping shards, a second --resume) never overwrite each other's
+    // folder or a good row with a "folder in use" failure.
+    std::optional<OutputLock> claim;
+    try {
+      claim.emplace(claim_dir(s, *c), "rubstudy");
+    } catch (const FolderInUse&) {
+      ++sum.busy;
+      progress.skip_case();
+      continue;
+    }
     std::filesystem::remove(case_row_file(dir));  // a rerun: the old row no longer holds
     progress.start_case();
     const CaseResult r = run_study_case(s, s.case_sets(*c), dir, options.stop);
@@ -179,9 +195,14 @@ StudyRunSummary run_study(const Study& s, const StudyRunOptions& options) {
     ++sum.ran;
     if (r.exit_code != 0) ++sum.failed;
     progress.end_case(r.exit_code != 0);
+    claim.reset();
+    std::error_code ec;
+    std::filesystem::remove(claim_dir(s, *c), ec);  // empty once released
   }
+  std::error_code ec;
+  std::filesystem::remove(s.output / "claims", ec);  // only when empty
   progress.finish();
-  if (options.shard.second == 1 && !sum.interrupted) collect_study(s);
+  if (options.shard.second == 1 && !sum.interrupted && sum.busy == 0) collect_study(s);
   sum.wall_time_s = now_s() - t0;
   return sum;
 }
@@ -205,7 +226,8 @@ CollectSummary collect_study(const Study& s) {
   return out;
 }
 
-StudyProgress::StudyProgress(bool on, size_t total) : on_(on), total_(total), start_(now_s()) {}
+StudyProgress::StudyProgress(bool on, size_t total, std::FILE* out)
+    : on_(on), out_(out), total_(total), start_(now_s()) {}
 
 void StudyProgress::start_case() {
   running_ = true;
@@ -234,14 +256,14 @@ void StudyProgress::show() {
     std::snprintf(buf, sizeof(buf), ", about %.0f s left", wall / ran * double(total_ - done_));
     left = buf;
   }
-  std::fprintf(stderr, "\r  rubstudy: %zu of %zu cases done, %d running, %zu failed%s   ", done_,
+  std::fprintf(out_, "\r  rubstudy: %zu of %zu cases done, %d running, %zu failed%s   ", done_,
                total_, running_ ? 1 : 0, failed_, left.c_str());
-  std::fflush(stderr);
+  std::fflush(out_);
   shown_ = true;
 }
 
 void StudyProgress::finish() {
-  if (shown_) std::fprintf(stderr, "\n");
+  if (shown_) std::fprintf(out_, "\n");
 }
 
 }  // namespace rub

@@ -28,14 +28,23 @@
 #include <string>
 #include <string_view>
 
+#include "rub/model/error.hpp"
+
 namespace rub {
+
+// The InputError of a folder whose lock a live run holds (exit 2 like any other;
+// a study tells it apart: that case is running elsewhere).
+class FolderInUse : public InputError {
+ public:
+  using InputError::InputError;
+};
 
 class OutputLock {
  public:
   static constexpr const char* kFileName = "rub.lock";
 
   // Creates `dir` when missing and takes its lock for `program` ("rubtm").
-  // Throws InputError "DIR: in use by rubtm (pid 123 on host h, started ...)"
+  // Throws FolderInUse "DIR: in use by rubtm (pid 123 on host h, started ...)"
   // when a live run holds it. Removes temporaries left in `dir` by dead runs.
   OutputLock(const std::filesystem::path& dir, std::string_view program);
   ~OutputLock();  // removes the lock file and releases the lock

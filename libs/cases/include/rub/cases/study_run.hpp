@@ -22,6 +22,7 @@
 
 #include <atomic>
 #include <cstddef>
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -54,6 +55,10 @@ CaseResult run_study_case(const Study& s, const std::vector<std::string>& sets,
 
 // dir/study_row.csv, the case's completion mark (see above).
 std::filesystem::path case_row_file(const std::filesystem::path& dir);
+
+// <output>/claims/<id>: the folder whose lock (rub.lock) a worker holds while it
+// runs a case, so that a second worker leaves that case alone.
+std::filesystem::path claim_dir(const Study& s, const StudyCase& c);
 // Reads a complete row written for this header: false when the file is
 // missing or was written for another study (other header) or other values.
 bool read_case_row(const std::filesystem::path& dir, const std::string& header,
@@ -71,13 +76,15 @@ struct StudyRunSummary {
   size_t selected = 0;   // cases of this shard
   size_t ran = 0;
   size_t skipped = 0;    // complete already (--resume)
+  size_t busy = 0;       // being run by another worker: left to it, no row written
   size_t failed = 0;     // exit status 1 or 2
   bool interrupted = false;
   double wall_time_s = 0.0;
 };
 
-// Runs the study's cases of one shard, in order. An unsharded run that is not
-// interrupted ends with collect_study (study.csv).
+// Runs the study's cases of one shard, in order; a case another worker has
+// claimed (claim_dir) is left to it. An unsharded run that is not interrupted
+// and found no case busy ends with collect_study (study.csv).
 StudyRunSummary run_study(const Study& s, const StudyRunOptions& options);
 
 struct CollectSummary {
@@ -88,10 +95,11 @@ struct CollectSummary {
 // Writes <output>/study.csv from the rows of every case that has one.
 CollectSummary collect_study(const Study& s);
 
-// One progress line on a terminal: cases done, running, failed, time left.
+// One progress line on a terminal: cases done, running, failed, time left,
+// redrawn in place ("\r") on `out`; nothing at all when off.
 class StudyProgress {
  public:
-  StudyProgress(bool on, size_t total);
+  StudyProgress(bool on, size_t total, std::FILE* out = stderr);
   void start_case();  // one case is running
   void end_case(bool failed);
   void skip_case();   // complete already: counted as done, not in the rate
@@ -100,6 +108,7 @@ class StudyProgress {
  private:
   void show();
   bool on_;
+  std::FILE* out_;
   size_t total_, done_ = 0, failed_ = 0, skipped_ = 0;
   bool running_ = false;
   double start_;
