@@ -66,5 +66,5 @@ target_compile_definitions(test_wear_writer PRIVATE RUB_EXAMPLES_DIR="${_example
 # results.h5 read back with h5py against the CSV tables (skipped without python3-h5py).
 add_test(NAME test_results_h5
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_results_h5.py $<TARGET_FILE:rubstudy>
-                 ${PROJECT_SOURCE_DIR}/data/examples)
+                 ${PROJECT_SOURCE_DIR}/data/examples $<TARGET_FILE:rubtm> $<TARGET_FILE:rubhb>)
 set_tests_properties(test_results_h5 PROPERTIES LABELS "unit" TIMEOUT 300 SKIP_RETURN_CODE 77)

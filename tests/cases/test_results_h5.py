@@ -7,8 +7,10 @@ oscillator, frf.csv); checks that every column of every table is a dataset of
 results.h5 with the same values (bit for bit: both are the CSV text's
 float64), units attributes where the unit is known, the study table in the study
 folder's results.h5; then hdf5 = "only": the case CSVs are gone, results.h5 and
-study.csv are whole. Exit 77 (skip) without h5py.
-Usage: test_results_h5.py RUBSTUDY EXAMPLES_DIR
+study.csv are whole. Then rubtm and rubhb alone with [output] hdf5: the
+bladed disk's contacts.csv becomes /contacts, and "only" leaves results.h5 with
+every table and no CSV. Exit 77 (skip) without h5py.
+Usage: test_results_h5.py RUBSTUDY EXAMPLES_DIR RUBTM RUBHB
 """
 import csv
 import math
@@ -23,7 +25,7 @@ except ImportError:
     print("SKIP: python3-h5py is not installed (scripts/install-deps.sh)")
     sys.exit(77)
 
-rubstudy, examples = sys.argv[1], sys.argv[2]
+rubstudy, examples, rubtm, rubhb = sys.argv[1:5]
 failures = []
 
 
@@ -128,6 +130,38 @@ channel = "q1:max"
     _, cols = read_csv(os.path.join(d, "only", "study.csv"))
     ref_header, ref = read_csv(os.path.join(d, "tm", "study.csv"))
     check(cols[2] == ref[2], "hdf5 = only: the metrics are taken before the CSVs go")
+
+    # rubtm and rubhb alone: [output] hdf5 = "both" converts every table at the end
+    # of the run (contacts.csv included), "only" removes the CSVs of a finished run.
+    tm_both, tm_only = os.path.join(d, "tm_both"), os.path.join(d, "tm_only")
+    case = os.path.join(examples, "bladed_disk_12.toml")
+    subprocess.run([rubtm, case, "-o", tm_both, "--set", 'output.hdf5="both"'], check=True,
+                   capture_output=True)
+    subprocess.run([rubtm, case, "-o", tm_only, "--set", 'output.hdf5="only"'], check=True,
+                   capture_output=True)
+    with h5py.File(os.path.join(tm_both, "results.h5"), "r") as h5:
+        same_table(h5, "history", os.path.join(tm_both, "history.csv"))
+        same_table(h5, "contacts", os.path.join(tm_both, "contacts.csv"))
+        check(units(h5, "/contacts/t_start") == "s", "units of t_start (contacts)")
+        check(units(h5, "/contacts/contacts") == "1", "units of contacts")
+        check(sum(h5["/contacts/contacts"][()]) > 0, "the bladed disk touches the ramp")
+        with h5py.File(os.path.join(tm_only, "results.h5"), "r") as only:
+            for key in ("/history/t", "/contacts/contacts"):
+                check(list(only[key][()]) == list(h5[key][()]), f"hdf5 = only: {key} as with both")
+    for name in ("history.csv", "contacts.csv"):
+        check(not os.path.exists(os.path.join(tm_only, name)), f"rubtm hdf5 = only removes {name}")
+    check(os.path.exists(os.path.join(tm_only, "summary.json")), "summary.json stays")
+    hb_dir = os.path.join(d, "hb_alone")
+    subprocess.run([rubhb, os.path.join(examples, "duffing.toml"), "-o", hb_dir, "--set",
+                    'output.hdf5="both"', "--set", "harmonic.step=0.05"], check=True,
+                   capture_output=True)
+    with h5py.File(os.path.join(hb_dir, "results.h5"), "r") as h5:
+        same_table(h5, "frf", os.path.join(hb_dir, "frf.csv"))
+        check(h5.attrs["program"] in (b"rubhb", "rubhb"), "program attribute (rubhb)")
+    bad = subprocess.run([rubtm, case, "-o", os.path.join(d, "bad"), "--set", 'output.hdf5="yes"'],
+                         capture_output=True, text=True)
+    check(bad.returncode == 2 and "hdf5" in bad.stderr and "none, both or only" in bad.stderr,
+          f"a bad [output] hdf5 is refused with exit 2 naming the key: {bad.returncode} {bad.stderr!r}")
 
 print("results.h5: %s" % ("OK" if not failures else f"{len(failures)} failures"))
 sys.exit(1 if failures else 0)

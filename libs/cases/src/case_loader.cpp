@@ -134,6 +134,9 @@ void bind_output(const TomlParams& out, const std::string& stem, Case* c) {
   if (!(c->output.checkpoint_interval > 0.0)) throw out.error("checkpoint_interval", "must be > 0");
   c->output.wear_interval = out.number_or("wear_interval", 0.0);
   if (!(c->output.wear_interval >= 0.0)) throw out.error("wear_interval", "must be >= 0");
+  c->output.hdf5 = out.string_or("hdf5", "none");
+  if (c->output.hdf5 != "none" && c->output.hdf5 != "both" && c->output.hdf5 != "only")
+    throw out.error("hdf5", "expected none, both or only");
 }
 
 Case build_case(toml::table& root, CaseContext& ctx, const std::filesystem::path& file,

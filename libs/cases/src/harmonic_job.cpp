@@ -10,6 +10,7 @@
 
 #include "json.hpp"
 #include "rub/cases/output_folder.hpp"
+#include "rub/cases/results_h5.hpp"
 #include "rub/cases/point_file.hpp"
 #include "rub/cases/run_notes.hpp"
 #include "rub/cases/version.hpp"
@@ -187,6 +188,7 @@ HarmonicJobResult run_harmonic_job(const Case& c, const HarmonicJobOptions& opti
   HarmonicJobResult result;
   result.summary = summary;
   result.exit_code = summary.ok() ? 0 : 1;
+  if (c.output.hdf5 != "none") write_results_h5(dir, c.output.hdf5 == "only" && summary.ok());
   return result;
 }
 

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <utility>
 
 #include "rub/model/error.hpp"
 
@@ -102,6 +103,9 @@ std::string unit_of(const std::string& group, const std::string& column) {
   if (column == "theta" || column == "angle") return "rad";
   if (column == "omega") return "rad/s";
   if (column == "stable" || column == "element" || column == "cell" || column == "exit_status") return "1";
+  if (column == "frequency_hz") return "Hz";
+  if (group == "contacts") return column == "t_start" || column == "t_end" ? "s" : "1";
+  if (group == "fft") return channel_unit(column);
   if (group == "wear") return column == "wear" ? "m" : "";
   if (group == "history") return channel_unit(column);
   if (group == "frf") {
@@ -174,6 +178,11 @@ void write_table(hid_t h5, const std::string& group, const CsvTable& t, const fs
   }
 }
 
+// The tables converted, file and group (the first one present names the program).
+constexpr std::pair<const char*, const char*> kTables[] = {
+    {"history.csv", "history"}, {"frf.csv", "frf"},           {"wear.csv", "wear"},
+    {"study.csv", "study"},     {"contacts.csv", "contacts"}, {"fft.csv", "fft"}};
+
 }  // namespace
 
 std::vector<fs::path> write_results_h5(const fs::path& dir, bool remove_csv) {
@@ -183,14 +192,14 @@ std::vector<fs::path> write_results_h5(const fs::path& dir, bool remove_csv) {
   std::vector<fs::path> done;
   std::string program;
   bool any = false;
-  for (const char* name : {"history.csv", "frf.csv", "wear.csv", "study.csv"})
-    any = any || fs::exists(dir / name);
-  if (!any) throw InputError(dir.string() + ": no history.csv, frf.csv, wear.csv or study.csv to convert");
+  for (const auto& [name, group] : kTables) any = any || fs::exists(dir / name);
+  if (!any)
+    throw InputError(dir.string() + ": no history.csv, frf.csv, wear.csv, study.csv, contacts.csv or "
+                     "fft.csv to convert");
   {
     Handle h5(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, tmp,
               "the file");
-    for (const auto& [name, group] : {std::pair{"history.csv", "history"}, std::pair{"frf.csv", "frf"},
-                                      std::pair{"wear.csv", "wear"}, std::pair{"study.csv", "study"}}) {
+    for (const auto& [name, group] : kTables) {
       CsvTable t;
       if (!read_csv(dir / name, &t)) continue;
       write_table(h5, group, t, tmp);

@@ -77,7 +77,8 @@ CaseResult run_study_case(const Study& s, const std::vector<std::string>& sets,
     load.removals = s.unsets;
     load.output_dir = dir;
     load.purpose = transient ? CasePurpose::transient : CasePurpose::harmonic;
-    const Case c = load_case(s.base_case, load);
+    Case c = load_case(s.base_case, load);
+    c.output.hdf5 = "none";  // the study converts, after its metrics (its own `hdf5` key)
     if (transient) {
       TransientJobOptions job;
       job.quiet = true;

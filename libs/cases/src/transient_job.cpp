@@ -12,6 +12,7 @@
 #include "json.hpp"
 #include "rub/cases/fft.hpp"
 #include "rub/cases/output_folder.hpp"
+#include "rub/cases/results_h5.hpp"
 #include "rub/cases/point_file.hpp"
 #include "rub/cases/run_notes.hpp"
 #include "rub/cases/version.hpp"
@@ -247,6 +248,10 @@ TransientJobResult run_transient_job(const Case& c, const TransientJobOptions& o
   TransientJobResult result;
   result.summary = summary;
   result.exit_code = summary.ok() ? 0 : summary.status == "interrupted" ? 130 : 1;
+  // results.h5 once the run has ended (an interrupted run keeps its CSVs for the
+  // restart); "only" removes the CSVs of a run that finished.
+  if (c.output.hdf5 != "none" && result.exit_code != 130)
+    write_results_h5(dir, c.output.hdf5 == "only" && summary.ok());
   return result;
 }
 

@@ -47,6 +47,7 @@ struct OutputSettings {
   std::string fft_window = "hann"; // hann | none
   double checkpoint_interval = 0.0;  // s of simulated time between checkpoints
   double wear_interval = 0.0;        // s between wear.csv snapshots (0: the end state only)
+  std::string hdf5 = "none";         // none | both | only: results.h5 at the end of the run
 };
 
 struct Case {
