@@ -54,6 +54,7 @@ add_dependencies(test_resource_bounds rubtm rubhb)
 
 # Studies (issue 14): study files, metrics, runs, resume, shards, threshold search.
 rub_add_test(test_study SOURCES test_study.cpp LIBS rub::cases TIMEOUT 300)
+target_compile_definitions(test_study PRIVATE RUB_EXAMPLES_DIR="${_examples}")
 
 # contacts.csv (the contacts-per-revolution writer of the transient job).
 rub_add_test(test_contacts_writer SOURCES test_contacts_writer.cpp LIBS rub::cases)

@@ -516,3 +516,71 @@ better = "lower"
   CHECK(reused[1].threshold == results[1].threshold);
   CHECK(reused[1].probes[5].result.status == "reused");
 }
+
+TEST_CASE("the friction at which the synchronous rub loses stability: Hill, shooting and rubtm agree") {
+  // data/examples/studies/jeffcott_friction_stability.toml: the HB point's stability
+  // (Hill's method) bisected over the friction. Shooting (Floquet multipliers of the
+  // monodromy matrix) must find the same onset within the tolerance, the softer ring
+  // must tolerate more friction, and the transient must change its behaviour there:
+  // below, the radius ripple of the start-up dies out (the synchronous orbit
+  // attracts); above, it does not (the rotor settles on a non-synchronous whirl).
+  const fs::path d = scratch("stability_threshold");
+  const fs::path example = fs::path(RUB_EXAMPLES_DIR) / "studies" / "jeffcott_friction_stability.toml";
+  const rub::Study s = rub::read_study(example, d / "hill");
+  const auto hill = rub::find_thresholds(s, "element.2.friction", {});
+  REQUIRE(hill.size() == 2);
+  REQUIRE(hill[0].found);
+  REQUIRE(hill[1].found);
+  CHECK(hill[0].upper - hill[0].lower <= 1e-3);
+  CHECK(hill[1].threshold > hill[0].threshold + 0.02);  // the ring of 3e6 N/m tolerates more
+  CHECK(hill[1].rank == 1);
+  // The same study with stability by shooting: the example's text, its base case by
+  // an absolute path, one `set` added before its first table.
+  std::string text = read(example);
+  const std::string base = "case = \"../jeffcott_snub.toml\"";
+  REQUIRE(text.find(base) != std::string::npos);
+  text.replace(text.find(base), base.size(),
+               "case = \"" + (fs::path(RUB_EXAMPLES_DIR) / "jeffcott_snub.toml").string() +
+                   "\"\nset = { harmonic.stability = \"shooting\" }");
+  write(d / "shooting.toml", text);
+  const rub::Study shooting_study = rub::read_study(d / "shooting.toml", d / "shooting");
+  const auto shooting = rub::find_thresholds(shooting_study, "element.2.friction", {});
+  REQUIRE(shooting.size() == 2);
+  REQUIRE(shooting[0].found);
+  CHECK(std::abs(shooting[0].threshold - hill[0].threshold) <= 1e-3);
+  CHECK(std::abs(shooting[1].threshold - hill[1].threshold) <= 1e-3);
+
+  // rubtm 1 s from rest at the threshold -/+ 0.015 (ring 1e7 N/m): the ripple of the
+  // orbit radius, max - min over [0.4, 0.5) s and over [0.9, 1.0) s.
+  const double mu0 = hill[0].threshold;
+  write(d / "tm.toml", "case = \"" + (fs::path(RUB_EXAMPLES_DIR) / "jeffcott_snub.toml").string() +
+                           "\"\noutput = \"" + (d / "tm").string() +
+                           "\"\nset = { timedomain.duration = 1.0, output.fft_channels = [], "
+                           "output.channels = [\"disk.x\", \"disk.y\"] }\n[list]\nkeys = "
+                           "[\"element.2.friction\"]\nrows = [[" +
+                           std::to_string(mu0 - 0.015) + "], [" + std::to_string(mu0 + 0.015) + "]]\n");
+  const rub::Study tm = rub::read_study(d / "tm.toml");
+  REQUIRE(rub::run_study(tm, {}).failed == 0);
+  auto ripple_ratio = [&](const rub::StudyCase& c) {
+    std::ifstream h(tm.case_dir(c) / "history.csv");
+    std::string line;
+    std::getline(h, line);
+    double lo[2] = {1e9, 1e9}, hi[2] = {0, 0};
+    while (std::getline(h, line)) {
+      double t, theta, omega, x, y;
+      char sep;
+      std::istringstream in(line);
+      in >> t >> sep >> theta >> sep >> omega >> sep >> x >> sep >> y;
+      const int w = t >= 0.4 && t < 0.5 ? 0 : t >= 0.9 && t < 1.0 ? 1 : -1;
+      if (w < 0) continue;
+      lo[w] = std::min(lo[w], std::hypot(x, y));
+      hi[w] = std::max(hi[w], std::hypot(x, y));
+    }
+    return (hi[1] - lo[1]) / (hi[0] - lo[0]);
+  };
+  const double below = ripple_ratio(tm.cases[0]), above = ripple_ratio(tm.cases[1]);
+  INFO("threshold ", mu0, ": ripple ratio over 0.5 s below ", below, ", above ", above);
+  INFO("shooting: ", shooting[0].threshold, " and ", shooting[1].threshold, "; Hill: ", hill[1].threshold);
+  CHECK(below < 0.5);   // measured 0.19 (mu 0.054)
+  CHECK(above > 0.85);  // measured 0.98 (mu 0.084)
+}
