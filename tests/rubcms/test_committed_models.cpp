@@ -3,13 +3,16 @@
 // [model] table would, its frequencies are the ones its report.json records
 // (so the committed matrices are the reported ones), never below the full FE
 // model's, and the DOF labels are what the model READMEs promise the
-// tip-contact cases (b01le .. b12te in blade1 .. blade12; q1..qm). No gmsh or ccx.
+// tip-contact cases (b01le .. b12te in blade1 .. blade12; q1..qm); the bladed
+// disks against CalculiX's own cyclic-symmetry model by family and nodal
+// diameter. No gmsh or ccx.
 #include <doctest/doctest.h>
 
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <regex>
 
 #include "rub/model/model_files.hpp"
 #include "rubcms_test_support.hpp"
@@ -68,7 +71,66 @@ void check_report(const fs::path& dir) {
   }
 }
 
+// families.json "<name>": {"F,ND": hz, ...} -> (family, nd, hz), in file order.
+struct FamilyMode {
+  int family, nd;
+  double hz;
+};
+
+std::vector<FamilyMode> family_table(const std::string& text, const std::string& name) {
+  const auto begin = text.find("\"" + name + "\"");
+  REQUIRE(begin != std::string::npos);
+  const std::string block = text.substr(begin, text.find('}', begin) - begin);
+  const std::regex entry("\"(\\d+),(\\d+)\":\\s*([0-9.eE+-]+)");
+  std::vector<FamilyMode> modes;
+  for (std::sregex_iterator it(block.begin(), block.end(), entry), end; it != end; ++it)
+    modes.push_back({std::stoi((*it)[1]), std::stoi((*it)[2]), std::stod((*it)[3])});
+  return modes;
+}
+
+// A 12-blade disk against the frequencies CalculiX's cyclic-symmetry model of the
+// sector gave at generation (families.json "cyclic_hz": independent of the sector
+// replication and of the reduction). The generator named each reduced mode by
+// family and nodal diameter (a DFT over the blades: "reduced_hz"); each is found
+// again among the committed matrices' eigenvalues (twice for nodal diameters 1-5:
+// the pairs stay degenerate) and lies at or above the cyclic one (Rayleigh-Ritz
+// within a nodal diameter). Returns the worst relative error per family.
+std::vector<double> cyclic_errors(const std::string& name) {
+  const std::string text = slurp(kModels / name / "families.json");
+  const std::vector<FamilyMode> cyclic = family_table(text, "cyclic_hz");
+  const std::vector<FamilyMode> reduced = family_table(text, "reduced_hz");
+  REQUIRE(cyclic.size() == 21);  // 3 families x nodal diameters 0..6
+  REQUIRE(reduced.size() == cyclic.size());
+  const Eigen::VectorXd f = frequencies(load(kModels / name, false), 0.0);
+  std::vector<double> worst(3, 0.0);
+  for (size_t i = 0; i < cyclic.size(); ++i) {
+    const FamilyMode &c = cyclic[i], &r = reduced[i];
+    REQUIRE(r.family == c.family);
+    REQUIRE(r.nd == c.nd);
+    CAPTURE(c.family);
+    CAPTURE(c.nd);
+    const auto near = (((f.array() - r.hz).abs()) <= 1e-7 * r.hz).count();
+    CHECK(near == (c.nd > 0 && c.nd < 6 ? 2 : 1));
+    CHECK(r.hz >= c.hz * (1.0 - 1e-6));  // the cyclic figures carry 7 digits
+    worst[c.family - 1] = std::max(worst[c.family - 1], (r.hz - c.hz) / c.hz);
+  }
+  return worst;
+}
+
 }  // namespace
+
+TEST_CASE("the 12-blade disks against CalculiX's cyclic-symmetry model, by family") {
+  const auto e172 = cyclic_errors("bladed_disk_172");
+  INFO("172 DOFs, worst error per family: ", e172[0], " ", e172[1], " ", e172[2]);
+  CHECK(e172[0] < 1e-4);  // measured 3.5e-6
+  CHECK(e172[1] < 2e-3);  // 5.4e-4
+  CHECK(e172[2] < 5e-3);  // 3.1e-3: all three families
+  const auto e102 = cyclic_errors("bladed_disk_102");
+  INFO("102 DOFs: ", e102[0], " ", e102[1], " ", e102[2]);
+  CHECK(e102[0] < 2e-3);    // measured 1.3e-3
+  CHECK(e102[1] < 1.5e-2);  // 9.7e-3
+  CHECK(e102[2] > 5e-2);    // 0.106: the paper's three families at 102 DOFs do not hold here
+}
 
 TEST_CASE("every committed model loads as a case's [model] and gives its report's frequencies") {
   int n = 0;
