@@ -3,15 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include "element_support.hpp"
+#include "casing_keys.hpp"
 #include "rub/elements/element_declaration.hpp"
 
 namespace rub {
-namespace {
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-}  // namespace
+
+using detail::CasingKeys;
+using detail::read_casing_keys;
+using detail::with_casing_keys;
 
 TipContactParams tip_contact_params(const AnnularSnubParams& p) {
   const std::string type = "annular_snub";
@@ -68,42 +69,14 @@ std::unique_ptr<Element> build(const DeclaredParams& p) {
     s.radius = p.number("radius");
     s.slip_velocity = p.number("slip_velocity");
   }
-  if (p.has("profile") && p.has("profiles"))
-    throw p.error("profiles", "give either profile or profiles");
-  if (p.has("profile")) s.profiles.push_back(read_casing_profile(p.table("profile")));
-  if (p.has("profiles"))
-    for (const auto& t : p.tables("profiles")) s.profiles.push_back(read_casing_profile(t));
-  if (p.has("ring_nodes")) {
-    const auto nodes = p.nodes("ring_nodes");
-    if (nodes.size() < 3) throw p.error("ring_nodes", "a ring needs at least 3 nodes");
-    for (const auto& node : nodes) {
-      if (node == rotor) throw p.error("ring_nodes", "the rotor node cannot be a ring node");
-      s.ring_x.push_back(p.node_row("ring_nodes", node, "x"));
-      s.ring_y.push_back(p.node_row("ring_nodes", node, "y"));
-    }
-    if (p.has("ring_angles")) {
-      if (p.has("ring_start")) throw p.error("ring_start", "give either ring_angles or ring_start");
-      s.ring_angles = p.numbers("ring_angles");
-      if (s.ring_angles.size() != nodes.size())
-        throw p.error("ring_angles", "needs one angle per ring node");
-    } else {
-      const double start = p.number("ring_start");
-      for (size_t i = 0; i < nodes.size(); ++i)
-        s.ring_angles.push_back(start + kTwoPi * static_cast<double>(i) / nodes.size());
-    }
+  CasingKeys casing = read_casing_keys(p);
+  s.profiles = std::move(casing.profiles);
+  for (const auto& node : casing.ring_nodes) {
+    if (node == rotor) throw p.error("ring_nodes", "the rotor node cannot be a ring node");
+    s.ring_x.push_back(p.node_row("ring_nodes", node, "x"));
+    s.ring_y.push_back(p.node_row("ring_nodes", node, "y"));
   }
-  if (!s.ring_angles.empty()) {
-    std::vector<double> wrapped;
-    for (double a : s.ring_angles) {
-      if (!std::isfinite(a)) throw p.error("ring_angles", "must be finite");
-      wrapped.push_back(std::fmod(std::fmod(a, kTwoPi) + kTwoPi, kTwoPi));
-    }
-    std::sort(wrapped.begin(), wrapped.end());
-    for (size_t i = 0; i < wrapped.size(); ++i) {
-      const double next = i + 1 < wrapped.size() ? wrapped[i + 1] : wrapped[0] + kTwoPi;
-      if (!(next - wrapped[i] > 1e-9)) throw p.error("ring_angles", "two ring nodes share an angle");
-    }
-  }
+  s.ring_angles = std::move(casing.ring_angles);
   s.where = p.where();
   return make_annular_snub(s);
 }
@@ -116,7 +89,8 @@ const ElementDeclaration& annular_snub_declaration() {
                 .summary = "N virtual rotating blades on a rotor node against a rigid profiled "
                            "casing or a flexible ring (the paper's Enhanced Snubbing Model)",
                 .header = "annular_snub.hpp",
-                .keys = {{.name = "rotor",
+                .keys = with_casing_keys(
+                    {{.name = "rotor",
                           .kind = KeyKind::node,
                           .constraint = "has x, y DOFs",
                           .meaning = "the rotor centreline node"},
@@ -157,35 +131,8 @@ const ElementDeclaration& annular_snub_declaration() {
                           .fallback = decl::value(1e-3, "1e-3 (with radius)"),
                           .unit = "m/s",
                           .range = decl::positive(),
-                          .meaning = "regularisation velocity of the friction law (only with radius)"},
-                         {.name = "profile",
-                          .kind = KeyKind::table,
-                          .fallback = decl::absent("none: uniform clearance"),
-                          .meaning = "one casing profile { kind = ..., ... }",
-                          .items = &casing_profile_declaration()},
-                         {.name = "profiles",
-                          .kind = KeyKind::tables,
-                          .fallback = decl::absent("none"),
-                          .meaning = "several casing profiles, their reductions added",
-                          .items = &casing_profile_declaration()},
-                         {.name = "ring_nodes",
-                          .kind = KeyKind::nodes,
-                          .fallback = decl::absent("none: rigid casing"),
-                          .constraint = ">= 3 nodes with x, y DOFs, not the rotor",
-                          .meaning = "flexible casing ring: the nodes the blades rub"},
-                         {.name = "ring_angles",
-                          .kind = KeyKind::numbers,
-                          .fallback = decl::absent("evenly spaced from ring_start"),
-                          .unit = "rad",
-                          .range = decl::finite(),
-                          .constraint = "one per ring node, distinct",
-                          .meaning = "angle of each ring node"},
-                         {.name = "ring_start",
-                          .kind = KeyKind::number,
-                          .fallback = decl::value(0.0, "0 (with ring_nodes)"),
-                          .unit = "rad",
-                          .range = decl::finite(),
-                          .meaning = "angle of the first ring node when the nodes are evenly spaced"}},
+                          .meaning = "regularisation velocity of the friction law (only with radius)"}},
+                    ">= 3 nodes with x, y DOFs, not the rotor"),
                 .rules = {"give either profile or profiles",
                           "give either ring_angles or ring_start (with ring_nodes)"},
                 .probes = "per blade j: blade<j>.force (N), blade<j>.incursion (m), "

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "casing_keys.hpp"
 #include "rub/elements/contact_kernel.hpp"
 #include "rub/elements/element_declaration.hpp"
 #include "rub/elements/liner_case.hpp"
@@ -12,7 +13,6 @@
 namespace rub {
 namespace {
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kMaxAngle = 80.0 * std::numbers::pi / 180.0;
 
 const TableDeclaration& point_declaration() {
@@ -126,11 +126,8 @@ std::unique_ptr<Element> build(const DeclaredParams& p) {
   }
   if (!p.has("rotor") && !p.has("tip_nodes"))
     throw p.error("rotor", "needs a rotor node or tip_nodes (or both)");
-  if (p.has("profile") && p.has("profiles"))
-    throw p.error("profiles", "give either profile or profiles");
-  if (p.has("profile")) s.profiles.push_back(read_casing_profile(p.table("profile")));
-  if (p.has("profiles"))
-    for (const auto& t : p.tables("profiles")) s.profiles.push_back(read_casing_profile(t));
+  detail::CasingKeys casing = detail::read_casing_keys(p);
+  s.profiles = std::move(casing.profiles);
   if (p.has("casing_node") && p.has("ring_nodes"))
     throw p.error("casing_node", "give either a casing centre node or ring_nodes");
   if (p.has("casing_node")) {
@@ -138,24 +135,11 @@ std::unique_ptr<Element> build(const DeclaredParams& p) {
     used.push_back(node);
     s.casing_node = node_rows(p, "casing_node", node);
   }
-  if (p.has("ring_nodes")) {
-    const auto nodes = p.nodes("ring_nodes");
-    if (nodes.size() < 3) throw p.error("ring_nodes", "a ring needs at least 3 nodes");
-    for (const auto& node : nodes) {
-      used.push_back(node);
-      s.ring.push_back(node_rows(p, "ring_nodes", node));
-    }
-    if (p.has("ring_angles")) {
-      if (p.has("ring_start")) throw p.error("ring_start", "give either ring_angles or ring_start");
-      s.ring_angles = p.numbers("ring_angles");
-      if (s.ring_angles.size() != nodes.size())
-        throw p.error("ring_angles", "needs one angle per ring node");
-    } else {
-      const double start = p.number("ring_start");
-      for (size_t i = 0; i < nodes.size(); ++i)
-        s.ring_angles.push_back(start + kTwoPi * static_cast<double>(i) / nodes.size());
-    }
+  for (const auto& node : casing.ring_nodes) {
+    used.push_back(node);
+    s.ring.push_back(node_rows(p, "ring_nodes", node));
   }
+  s.ring_angles = std::move(casing.ring_angles);
   {
     std::vector<std::string> sorted = used;
     std::sort(sorted.begin(), sorted.end());
@@ -193,7 +177,8 @@ const ElementDeclaration& tip_contact_declaration() {
                            "or dynamic reduced blades, lean, hade) against a profiled rigid casing, "
                            "a flexible ring or a casing centre node, with the exact tip geometry",
                 .header = "tip_contact.hpp",
-                .keys = {{.name = "blades",
+                .keys = detail::with_casing_keys(
+                    {{.name = "blades",
                           .kind = KeyKind::integer,
                           .range = decl::at_least(1),
                           .meaning = "number of blades N, evenly spaced"},
@@ -283,42 +268,14 @@ const ElementDeclaration& tip_contact_declaration() {
                           .choices = {"assembly", "local"},
                           .meaning = "the tip nodes' model frame: assembly (blade k modelled at its "
                                      "angle in the disk) or local (every blade with x radial, y "
-                                     "tangential, z axial)"},
-                         {.name = "profile",
-                          .kind = KeyKind::table,
-                          .fallback = decl::absent("none: uniform clearance"),
-                          .meaning = "one casing profile { kind = ..., ... } at the contact angle",
-                          .items = &casing_profile_declaration()},
-                         {.name = "profiles",
-                          .kind = KeyKind::tables,
-                          .fallback = decl::absent("none"),
-                          .meaning = "several casing profiles, their reductions added",
-                          .items = &casing_profile_declaration()},
-                         {.name = "ring_nodes",
-                          .kind = KeyKind::nodes,
-                          .fallback = decl::absent("none: rigid casing"),
-                          .constraint = ">= 3 nodes with x, y DOFs (z used when present)",
-                          .meaning = "flexible casing ring: radial displacement at the contact "
-                                     "angle by linear interpolation"},
-                         {.name = "ring_angles",
-                          .kind = KeyKind::numbers,
-                          .fallback = decl::absent("evenly spaced from ring_start"),
-                          .unit = "rad",
-                          .range = decl::finite(),
-                          .constraint = "one per ring node, distinct",
-                          .meaning = "angle of each ring node"},
-                         {.name = "ring_start",
-                          .kind = KeyKind::number,
-                          .fallback = decl::value(0.0, "0 (with ring_nodes)"),
-                          .unit = "rad",
-                          .range = decl::finite(),
-                          .meaning = "angle of the first ring node when evenly spaced"},
-                         {.name = "casing_node",
+                                     "tangential, z axial)"}},
+                    ">= 3 nodes with x, y DOFs (z used when present)",
+                    {{.name = "casing_node",
                           .kind = KeyKind::node,
                           .fallback = decl::absent("none"),
                           .constraint = "has x, y DOFs (z used when present)",
                           .meaning = "a casing centre node (instead of a ring): the casing moves "
-                                     "rigidly with it"}},
+                                     "rigidly with it"}}),
                 .rules = {"give either profile or profiles",
                           "give either ring_nodes or casing_node",
                           "give either ring_angles or ring_start (with ring_nodes)",
