@@ -7,6 +7,7 @@
 //   2. a forced gap-oscillator curve, H = 21, N = 512, with Hill's multipliers
 //      held against shooting (the time marcher's monodromy matrix) per point;
 //   3. a 400-DOF spring-mass chain with a cubic spring at its tip, H = 7
+//   4. the same chain at 1,000 DOFs, H = 5 (issue 13 item 4: >= 200 points/s)
 //      (condensation onto one DOF; the linear part dominates);
 // and, as a side-by-side reference, the AFT Jacobian block by FFT of the
 // sampled Jacobian against the dense product P diag(J) T it replaces.
@@ -176,6 +177,26 @@ int main() {
     o.stability = StabilityMethod::none;
     const auto s = run_harmonic(model, {cubic.get(), damper.get(), load.get()}, o, {});
     report("400-DOF chain + tip cubic spring", o, s);
+  }
+  {
+    // Issue 13 item 4: 1,000 DOFs at H = 5 with two non-linear DOFs (a cubic spring and
+    // a dashpot at the tip); goal >= 200 points/s. Masses 1/1000 kg, springs 1000 N/m.
+    const int n = 1000;
+    const LinearModel model = chain(n, 1.0 / n, 1.0 * n);
+    auto cubic = make_cubic_spring({n - 1, kGround, 2000.0, ""});
+    auto damper = make_dashpot({n - 1, kGround, 0.05, ""});
+    auto load = make_harmonic_force({n / 2, 0.1, 1.0, 0.0, ""});
+    HarmonicOptions o;
+    o.harmonics = 5;
+    o.from_omega = 0.5;
+    o.to_omega = 1.4;
+    for (StabilityMethod stability : {StabilityMethod::none, StabilityMethod::hill}) {
+      o.stability = stability;
+      const auto s = run_harmonic(model, {cubic.get(), damper.get(), load.get()}, o, {});
+      report(stability == StabilityMethod::hill ? "1000-DOF chain + tip cubic spring, H = 5, Hill"
+                                                : "1000-DOF chain + tip cubic spring, H = 5",
+             o, s);
+    }
   }
   aft_reference(7, 32);
   aft_reference(21, 512);
