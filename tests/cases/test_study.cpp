@@ -583,4 +583,44 @@ TEST_CASE("the friction at which the synchronous rub loses stability: Hill, shoo
   INFO("shooting: ", shooting[0].threshold, " and ", shooting[1].threshold, "; Hill: ", hill[1].threshold);
   CHECK(below < 0.5);   // measured 0.19 (mu 0.054)
   CHECK(above > 0.85);  // measured 0.98 (mu 0.084)
+
+TEST_CASE("the threshold search sets several comma-separated keys to each probe's value") {
+  // One material on several tracks: KEY1,KEY2 both take the probe value. Here the
+  // snubber's clearance and its friction (tiny: the onset stays the free whirl
+  // radius); each probe's resolved case holds both, the tables name "KEY1+KEY2".
+  const fs::path d = scratch("threshold_keys");
+  write(d / "case.toml", kCase);
+  write(d / "study.toml", "case = \"case.toml\"\noutput = \"out\"\n[[metric]]\nname = \"max_force\"\n"
+                          "kind = \"max\"\nchannel = \"element.2:normal_force\"\n[threshold]\n"
+                          "range = [2e-5, 3e-4]\ntolerance = 2e-5\nmetric = \"max_force\"\nabove = 0.0\n");
+  const rub::Study s = rub::read_study(d / "study.toml");
+  const auto results = rub::find_thresholds(s, "element.2.clearance,element.2.friction", {});
+  REQUIRE(results.size() == 1);
+  REQUIRE(results[0].found);
+  rub::Study one_key = s;  // its own folder: the probes' folders are named alike
+  one_key.output = d / "out_single";
+  const auto single = rub::find_thresholds(one_key, "element.2.clearance", {});
+  REQUIRE(single[0].found);
+  CHECK(results[0].lower == single[0].lower);  // the friction of 1e-4 or less moves nothing here
+  for (const auto& p : results[0].probes) {
+    const std::string c = read(d / "out" / "threshold" / "base" / p.id / "case.toml");
+    INFO(p.id, " ", p.value);
+    const size_t at = c.find("\nfriction = ");
+    REQUIRE(at != std::string::npos);
+    CHECK(std::strtod(c.c_str() + at + 12, nullptr) == doctest::Approx(p.value).epsilon(1e-12));
+    const size_t gap = c.find("\nclearance = ");
+    REQUIRE(gap != std::string::npos);
+    CHECK(std::strtod(c.c_str() + gap + 13, nullptr) == doctest::Approx(p.value).epsilon(1e-12));
+  }
+  // The metric read back from the probes (--resume) with two key columns before it.
+  rub::ThresholdOptions resume;
+  resume.resume = true;
+  const auto reused = rub::find_thresholds(s, "element.2.clearance,element.2.friction", resume);
+  REQUIRE(reused[0].found);
+  CHECK(reused[0].threshold == results[0].threshold);
+  for (size_t i = 0; i < reused[0].probes.size(); ++i)
+    CHECK(reused[0].probes[i].metric == results[0].probes[i].metric);
+  CHECK(lines(read(d / "out" / "threshold.csv"))[0].find("element.2.clearance+element.2.friction,") !=
+        std::string::npos);
+  CHECK_THROWS_AS(rub::find_thresholds(s, "element.2.clearance,", {}), rub::InputError);
 }

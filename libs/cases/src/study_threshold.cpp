@@ -14,6 +14,16 @@
 namespace rub {
 namespace {
 
+// "a,b,c" -> {"a", "b", "c"}: the keys set together to each probe's value.
+std::vector<std::string> split_keys(const std::string& key) {
+  std::vector<std::string> keys;
+  std::istringstream in(key);
+  std::string k;
+  while (std::getline(in, k, ',')) keys.push_back(k);
+  if (!key.empty() && key.back() == ',') keys.push_back("");
+  return keys;
+}
+
 std::string probe_id(size_t n) {
   char buf[16];
   std::snprintf(buf, sizeof(buf), "p%02zu", n);
@@ -33,9 +43,9 @@ class Search {
  public:
   Search(const Study& s, const std::string& key, const StudyDesign* design,
          const ThresholdOptions& options)
-      : s_(s), options_(options), design_(design) {
+      : s_(s), options_(options), design_(design), key_(key) {
     probe_study_ = s;
-    probe_study_.keys = {key};
+    probe_study_.keys = split_keys(key);
     header_ = study_csv_header(probe_study_);
     for (size_t i = 0; i < s.metrics.size(); ++i)
       if (s.metrics[i].name == s.threshold.metric) metric_ = i;
@@ -84,20 +94,20 @@ class Search {
     p.id = probe_id(result_.probes.size() + 1);
     p.value = x;
     const std::filesystem::path dir = folder_ / p.id;
-    const std::vector<std::string> values = {toml_float_text(x)};
+    const std::vector<std::string> values(probe_study_.keys.size(), toml_float_text(x));
     std::string row;
     if (options_.resume && read_case_row(dir, header_, p.id, values, &row)) {
-      p.metric = row_metric(row, 2 + metric_);
+      p.metric = row_metric(row, 1 + probe_study_.keys.size() + metric_);
       p.result.status = "reused";
     } else {
       if (options_.stop && options_.stop->load()) return -1;
       std::vector<std::string> sets = s_.sets;
       if (design_) sets.insert(sets.end(), design_->sets.begin(), design_->sets.end());
-      sets.push_back(probe_study_.keys[0] + "=" + values[0]);
+      for (const std::string& k : probe_study_.keys) sets.push_back(k + "=" + values[0]);
       std::filesystem::remove(case_row_file(dir));
       if (options_.progress)
         std::fprintf(stderr, "  rubstudy: %s %s: %s = %s ...\n", result_.design.c_str(),
-                     p.id.c_str(), probe_study_.keys[0].c_str(), values[0].c_str());
+                     p.id.c_str(), key_.c_str(), values[0].c_str());
       p.result = run_study_case(probe_study_, sets, dir, options_.stop);
       if (p.result.exit_code == 130) return -1;
       std::filesystem::create_directories(dir);
@@ -109,7 +119,7 @@ class Search {
     p.met = th.above ? p.metric > th.level : p.metric < th.level;
     result_.probes.push_back(p);
     if (std::isnan(p.metric)) {
-      result_.message = p.id + " (" + probe_study_.keys[0] + " = " + values[0] + "): metric '" +
+      result_.message = p.id + " (" + key_ + " = " + values[0] + "): metric '" +
                         th.metric + "' is not available (" + p.result.status +
                         (p.result.message.empty() ? "" : ": " + p.result.message) + ")";
       return -1;
@@ -120,6 +130,7 @@ class Search {
   const Study& s_;
   const ThresholdOptions& options_;
   const StudyDesign* design_;
+  std::string key_;  // as given: one key or several, comma-separated
   Study probe_study_;
   std::string header_;
   size_t metric_ = 0;
@@ -130,7 +141,9 @@ class Search {
 std::string num(double x) { return std::isfinite(x) ? detail::json_number(x) : ""; }
 
 void write_tables(const Study& s, const std::string& key, const std::vector<ThresholdResult>& all) {
-  std::string probes = "design,probe," + key + "," + s.threshold.metric +
+  std::string column = key;  // several keys: one column named "a+b+c"
+  std::replace(column.begin(), column.end(), ',', '+');
+  std::string probes = "design,probe," + column + "," + s.threshold.metric +
                        ",criterion_met,exit_status,status,wall_time_s\n";
   std::string ranks = "design,threshold,lower,upper,probes,rank,message\n";
   for (const auto& r : all) {
@@ -156,6 +169,10 @@ std::vector<ThresholdResult> find_thresholds(const Study& s, const std::string& 
   if (!s.threshold.present)
     throw InputError(s.file.string() + ": --find-threshold " + key +
                      ": the study has no [threshold] table (range, tolerance, metric, above/below)");
+  for (const std::string& k : split_keys(key))
+    if (k.empty())
+      throw InputError(s.file.string() + ": --find-threshold " + key +
+                       ": an empty key (give KEY or KEY1,KEY2,... without empty entries)");
   std::vector<ThresholdResult> all;
   if (s.designs.empty()) {
     all.push_back(Search(s, key, nullptr, options).run());

@@ -10,6 +10,9 @@
 // deterministic). With [[design]] tables, each design (its `set` on top of the
 // study's) is searched and the designs are ranked by their thresholds
 // (`better` = "higher" or "lower"): the paper's rub-tolerance comparison.
+// KEY may name several keys, comma-separated (element.1.liner.density,
+// element.2.liner.density): each probe sets them all to the same value (one
+// material on several liner tracks); the tables name the column "KEY1+KEY2".
 // The study's [grid], [list] or [sample] cases are not run by the search.
 // Writes <output>/threshold.csv (every probe) and <output>/thresholds.csv (one
 // row per design: threshold, bracket, probes, rank).
