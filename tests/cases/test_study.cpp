@@ -583,6 +583,7 @@ TEST_CASE("the friction at which the synchronous rub loses stability: Hill, shoo
   INFO("shooting: ", shooting[0].threshold, " and ", shooting[1].threshold, "; Hill: ", hill[1].threshold);
   CHECK(below < 0.5);   // measured 0.19 (mu 0.054)
   CHECK(above > 0.85);  // measured 0.98 (mu 0.084)
+}
 
 TEST_CASE("the threshold search sets several comma-separated keys to each probe's value") {
   // One material on several tracks: KEY1,KEY2 both take the probe value. Here the
