@@ -12,6 +12,7 @@ endif()
 
 option(RUB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RUB_BUILD_TESTS "Build the unit tests and validation suites" ON)
+option(RUB_BUILD_BENCHMARKS "Build the benchmarks (validation/performance, label performance)" ON)
 option(RUB_FUZZ "Build the fuzz/ harnesses with libFuzzer, ASan and UBSan (clang)" OFF)
 
 include(GNUInstallDirs)

@@ -13,7 +13,10 @@ set(_rub_fuzz_harnesses
   "op4_binary=rub::model"
   "csv=rub::elements"
   "point_file=rub::cases"
-  "checkpoint=rub::cases")
+  "checkpoint=rub::cases"
+  "calculix=rub::model"
+  "calculix_deck=rub::model"
+  "wear=rub::elements")
 
 if(RUB_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

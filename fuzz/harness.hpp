@@ -17,6 +17,7 @@
 #include <fstream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace rub::fuzz {
 
@@ -38,6 +39,27 @@ inline std::filesystem::path write_input(std::string_view name, const uint8_t* d
   std::ofstream out(p, std::ios::binary | std::ios::trunc);
   out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   return p;
+}
+
+inline std::filesystem::path write_input(std::string_view name, std::string_view text) {
+  return write_input(name, reinterpret_cast<const uint8_t*>(text.data()), text.size());
+}
+
+// The input split at lines `%%` into `n` parts (the last takes the rest;
+// missing parts are empty), for harnesses whose parser reads several files.
+inline std::vector<std::string_view> split_parts(std::string_view text, size_t n) {
+  std::vector<std::string_view> parts;
+  while (parts.size() + 1 < n) {
+    size_t at = std::string_view::npos;
+    if (text.substr(0, 3) == "%%\n") at = 0;
+    else if (const size_t k = text.find("\n%%\n"); k != std::string_view::npos) at = k + 1;
+    if (at == std::string_view::npos) break;
+    parts.push_back(text.substr(0, at));
+    text.remove_prefix(at + 3);
+  }
+  parts.push_back(text);
+  parts.resize(n);
+  return parts;
 }
 
 inline std::string_view as_text(const uint8_t* data, size_t size) {

@@ -2,6 +2,7 @@
 # Fuzzes one parser with libFuzzer (clang; ASan + UBSan), e.g.
 #   ./scripts/fuzz.sh mtx 600        # 10 minutes on the Matrix Market reader
 # Harnesses: case_toml mtx dmig op4_ascii op4_binary csv point_file checkpoint
+# calculix calculix_deck wear
 # (fuzz/fuzz_NAME.cpp). Builds build-fuzz/ (-DRUB_FUZZ=ON) for that harness,
 # starts from the committed corpus fuzz/corpus/NAME, runs at nice 19 on one core
 # (the machine is shared) and prints libFuzzer's final line and statistics:

@@ -1,27 +1,36 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds rub and runs the test suite:
-#  1. the Release build: the unit tests (label `unit`), the fuzz-corpus replays
-#     (label `fuzz`) and every validation suite (label `validation`, the `long`
-#     variants included);
-#  2. with --sanitize (or RUB_SANITIZE_STAGE=1): an AddressSanitizer + UBSan build
-#     (build-asan/, -DRUB_SANITIZE=ON) run on the unit tests, the fuzz replays and
-#     the default validation suites (the `long` variants left out). Not yet on by
-#     default in CI: it has not been seen clean on the whole subset (issue 15 item 5).
+# Installs what is missing, builds rub and runs the test suite (what CI runs):
+#  1. the Release build (build/): the unit tests (label `unit`), the fuzz-corpus
+#     replays (label `fuzz`) and every validation suite (label `validation`, the
+#     `long` variants included);
+#  2. an AddressSanitizer + UBSan build (build-asan/, -DRUB_SANITIZE=ON, no
+#     benchmarks) run on the unit tests, the fuzz replays and the default
+#     validation suites (the `long` variants left out: they repeat the default
+#     ones on finer grids and would double the stage; issue 15 item 5).
+# --no-sanitize (or RUB_SANITIZE_STAGE=0) runs stage 1 only, for a quick local run.
 # The benchmarks (label `performance`) are left out: ctest --test-dir build -L performance -V
 set -euo pipefail
 cd "$(dirname "$0")/.."
-sanitize=${RUB_SANITIZE_STAGE:-0}
-[ "${1:-}" = "--sanitize" ] && sanitize=1
+sanitize=${RUB_SANITIZE_STAGE:-1}
+for arg in "$@"; do
+  case $arg in
+    --no-sanitize) sanitize=0 ;;
+    --sanitize) sanitize=1 ;;
+    *) echo "usage: scripts/run-tests.sh [--no-sanitize]" >&2; exit 2 ;;
+  esac
+done
 ./scripts/install-deps.sh
 jobs=$(nproc)
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 start=$SECONDS
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${launcher[@]}"
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure --no-tests=error -LE performance -j"$jobs"
 echo "run-tests: stage 1 (Release) took $((SECONDS - start)) s"
 [ "$sanitize" = 1 ] || exit 0
 start=$SECONDS
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DRUB_SANITIZE=ON
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DRUB_SANITIZE=ON -DRUB_BUILD_BENCHMARKS=OFF "${launcher[@]}"
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure --no-tests=error -LE "performance|long" -j"$jobs"

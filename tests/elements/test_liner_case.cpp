@@ -183,3 +183,24 @@ TEST_CASE("a wear file that does not match the liner is an error naming the file
   CHECK(input_error_of([&] { read_wear_file(spec); }).find(":1:") != std::string::npos);
   std::filesystem::remove(file);
 }
+
+TEST_CASE("wear file (fuzz_wear): a non-integral or huge element number is another element; later snapshots replace earlier ones") {
+  // An element field of 1e300 or nan was cast to int (undefined behaviour).
+  const auto file = scratch("wear_fuzz.csv", "t,element,track,cell,angle,wear\n"
+                                             "0.5,1e300,LE,0,0.1,0\n0.5,nan,LE,0,0.1,0\n0.5,3.5,LE,0,0.1,0\n");
+  WearFileSpec spec{file, "k", 3, std::nullopt, {"LE"}, 1, 2e-3};
+  CHECK(input_error_of([&] { read_wear_file(spec); }).find("no wear for element 3 track LE cell 0") !=
+        std::string::npos);
+  // Snapshots in any order: the latest wins; a cell twice in it names both lines.
+  const double c = std::numbers::pi;  // the centre of cell 0 of 1
+  std::ofstream(file) << "t,element,track,cell,angle,wear\n2,3,LE,0," << c << ",2e-4\n1,3,LE,0," << c
+                      << ",1e-4\n3,3,LE,0," << c << ",3e-4\n";
+  CHECK(read_wear_file(spec)[0][0] == doctest::Approx(3e-4));
+  std::ofstream(file) << "t,element,track,cell,angle,wear\n1,3,LE,0," << c << ",1e-4\n1,3,LE,0," << c << ",2e-4\n";
+  CHECK(input_error_of([&] { read_wear_file(spec); }).find(":3: k: cell 0 twice (also on line 2)") !=
+        std::string::npos);
+  std::filesystem::remove(file);
+  // Not a regular file: the input-file check, not an endless read.
+  spec.file = "/dev/zero";
+  CHECK(input_error_of([&] { read_wear_file(spec); }).find("/dev/zero") != std::string::npos);
+}

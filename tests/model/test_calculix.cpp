@@ -132,3 +132,23 @@ TEST_CASE("deck errors name the file and line") {
   CHECK(contains(error("*NSET\n1\n"), "bad.inp:1: *NSET without NSET=name"));
   CHECK(contains(input_error_of([] { read_calculix_deck(test::scratch_dir() / "none.inp"); }), "file not found"));
 }
+
+TEST_CASE("deck bounds (fuzz_calculix_deck): a huge GENERATE, an *INCLUDE cycle end in one error") {
+  auto error = [](const std::string& text) {
+    const auto p = write_file("bounded.inp", text);
+    return input_error_of([&] { read_calculix_deck(p); });
+  };
+  // 10^18 ids: before the bound the reader looped (and overflowed at LLONG_MAX).
+  CHECK(contains(error("*NSET, NSET=a, GENERATE\n1, 1000000000000000000, 1\n"),
+                 "bounded.inp:2: the node sets would hold more than 10000000 nodes"));
+  CHECK(contains(error("*NSET, NSET=a, GENERATE\n1, 9223372036854775807, 1\n"), "bounded.inp:2:"));
+  CHECK(contains(error("*NSET, NSET=a, GENERATE\n-5, 3\n"), "1 <= first <= last"));
+  // A deck that includes itself (directly, or through another file) would be read 16 deep.
+  CHECK(contains(error("*NODE\n1, 0, 0, 0\n*INCLUDE, INPUT=bounded.inp\n"), "*INCLUDE cycle"));
+  write_file("cycle_b.inp", "*INCLUDE, INPUT=./bounded.inp\n");
+  CHECK(contains(error("*INCLUDE, INPUT=cycle_b.inp\n"), "*INCLUDE cycle"));
+  // The same file included twice one after the other is no cycle.
+  write_file("twice.inp", "*NODE\n7, 1, 2, 3\n");
+  const auto ok = write_file("bounded.inp", "*INCLUDE, INPUT=twice.inp\n*INCLUDE, INPUT=twice.inp\n");
+  CHECK(read_calculix_deck(ok).nodes.size() == 1);
+}

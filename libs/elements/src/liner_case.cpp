@@ -9,6 +9,7 @@
 
 #include "element_support.hpp"
 #include "rub/elements/contact_kernel.hpp"
+#include "rub/model/input_file.hpp"
 #include "table_file.hpp"
 
 namespace rub {
@@ -346,18 +347,21 @@ std::shared_ptr<const TipNormalLaw> read_tip_law(const DeclaredParams& element,
 
 std::vector<std::vector<double>> read_wear_file(const WearFileSpec& spec) {
   const std::string file = spec.file.string();
+  check_input_file(spec.file, kMaxTableFileBytes, "wear file");
   std::ifstream in(spec.file);
   if (!in) throw input_error(file, 0, spec.key + ": cannot open the wear file");
-  struct Row {
-    double t, angle, wear;
-    int track, cell;
-    long line;
-  };
-  std::vector<Row> rows;
+  // Only the snapshot in use is kept (the given time, or the latest so far), so
+  // memory stays one liner's cells however long the file is.
+  const auto same_time = [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(1.0, std::abs(b)); };
+  const auto tracks = spec.tracks.size();
+  const auto cells = std::size_t(std::max(spec.cells, 0));
+  std::vector<std::vector<double>> out(tracks, std::vector<double>(cells, -1.0));
+  std::vector<std::vector<long>> where(tracks, std::vector<long>(cells, 0));
+  bool any = false;  // a row of the element at the snapshot's time
+  double t_use = spec.time ? *spec.time : 0.0;  // without a time: that of the first row, then the latest
   std::string line;
   long no = 0;
   bool header = false;
-  double last_t = -std::numeric_limits<double>::infinity();
   while (std::getline(in, line)) {
     ++no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -383,8 +387,8 @@ std::vector<std::vector<double>> read_wear_file(const WearFileSpec& spec) {
         !detail::parse_double(f[3], &cell) || !detail::parse_double(f[4], &angle) ||
         !detail::parse_double(f[5], &wear))
       throw input_error(file, no, spec.key + ": a field is not a number");
-    if (static_cast<int>(el) != spec.element) continue;
-    if (spec.time && std::abs(t - *spec.time) > 1e-12 * std::max(1.0, std::abs(t))) continue;
+    if (el != static_cast<double>(spec.element)) continue;
+    if (spec.time && !same_time(t, *spec.time)) continue;
     const auto it = std::find(spec.tracks.begin(), spec.tracks.end(), f[2]);
     if (it == spec.tracks.end())
       throw input_error(file, no, spec.key + ": track '" + f[2] + "' is not a contact point of element " +
@@ -399,25 +403,27 @@ std::vector<std::vector<double>> read_wear_file(const WearFileSpec& spec) {
                                       " of " + std::to_string(spec.cells));
     if (!(wear >= 0.0 && wear <= spec.depth * (1.0 + 1e-12)))
       throw input_error(file, no, spec.key + ": wear " + f[5] + " outside [0, depth]");
-    rows.push_back({t, angle, std::min(wear, spec.depth), static_cast<int>(it - spec.tracks.begin()),
-                    static_cast<int>(cell), no});
-    last_t = std::max(last_t, t);
+    if (!spec.time && (!any || !same_time(t, t_use))) {
+      if (any && t < t_use) continue;  // an earlier snapshot
+      t_use = t;                // a later one: start again
+      for (auto& track : out) std::fill(track.begin(), track.end(), -1.0);
+    }
+    const auto k = std::size_t(it - spec.tracks.begin());
+    const auto j = std::size_t(cell);
+    if (out[k][j] >= 0.0)
+      throw input_error(file, no, spec.key + ": cell " + std::to_string(j) + " twice (also on line " +
+                                      std::to_string(where[k][j]) + ")");
+    out[k][j] = std::min(wear, spec.depth);
+    where[k][j] = no;
+    any = true;
   }
   if (!header) throw input_error(file, no, spec.key + ": empty wear file");
-  const double t_use = spec.time ? *spec.time : last_t;
-  std::vector<std::vector<double>> out(spec.tracks.size(), std::vector<double>(std::size_t(spec.cells), -1.0));
-  for (const Row& r : rows) {
-    if (std::abs(r.t - t_use) > 1e-12 * std::max(1.0, std::abs(t_use))) continue;
-    double& w = out[std::size_t(r.track)][std::size_t(r.cell)];
-    if (w >= 0.0) throw input_error(file, r.line, spec.key + ": cell " + std::to_string(r.cell) + " twice");
-    w = r.wear;
-  }
   for (std::size_t k = 0; k < out.size(); ++k)
-    for (int j = 0; j < spec.cells; ++j)
-      if (out[k][std::size_t(j)] < 0.0)
+    for (std::size_t j = 0; j < cells; ++j)
+      if (out[k][j] < 0.0)
         throw input_error(file, no, spec.key + ": no wear for element " + std::to_string(spec.element) +
                                         " track " + spec.tracks[k] + " cell " + std::to_string(j) +
-                                        (rows.empty() ? "" : " at t = " + detail::format_number(t_use)));
+                                        (any ? " at t = " + detail::format_number(t_use) : ""));
   return out;
 }
 

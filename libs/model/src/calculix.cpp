@@ -216,6 +216,10 @@ const std::vector<long long>* CalculixDeck::node_set(std::string_view name) cons
 
 namespace {
 
+// The node sets of a deck hold at most this many nodes in all, counting every
+// copy of a set and every GENERATE id (~60 bytes a node: ~600 MB at most).
+constexpr long long kMaxDeckSetMembers = 10 * kMaxMatrixDimension;
+
 // A keyword line split into its keyword (upper case, blanks removed) and
 // parameters NAME -> value (NAME upper case, value as written, trimmed).
 struct Keyword {
@@ -268,6 +272,15 @@ class DeckReader {
 
   void read_file(const std::filesystem::path& path, bool top) {
     if (depth_ > 16) throw InputError(path.string() + ": *INCLUDE nested more than 16 deep");
+    // A file that includes itself, directly or through others, would be read
+    // 16 deep, each level as often as it is included: an error instead.
+    std::error_code ec;
+    std::filesystem::path id = std::filesystem::weakly_canonical(path, ec);
+    if (ec) id = path.lexically_normal();
+    if (std::find(open_.begin(), open_.end(), id) != open_.end())
+      throw InputError(path.string() + ": *INCLUDE cycle (the file includes itself, directly or "
+                                       "through another *INCLUDE)");
+    open_.push_back(id);
     ++depth_;
     const std::string file = path.string();
     const std::vector<std::string> lines = detail::read_lines(path, nullptr, kMaxMatrixFileBytes, "CalculiX deck");
@@ -291,6 +304,7 @@ class DeckReader {
       data(text, file, line);
     }
     --depth_;
+    open_.pop_back();
   }
 
   void keyword(const Keyword& k, const std::string& file, long line, bool top) {
@@ -326,11 +340,24 @@ class DeckReader {
     return &deck_.node_sets[key];
   }
 
+  // Throws when the node sets of the deck would hold more than
+  // kMaxDeckSetMembers nodes in all (sets that copy sets, or a GENERATE over
+  // 10^18 ids, must not grow without bound).
+  void count_members(long long more, const std::string& file, long line) {
+    if (more > kMaxDeckSetMembers - members_)
+      throw input_error(file, line, "the node sets would hold more than " +
+                                        std::to_string(kMaxDeckSetMembers) +
+                                        " nodes in all (the bound that keeps a bad deck from exhausting memory)");
+  }
+
   void add_node_to_set(long long id) {
     if (!set_) return;
     // Keep the first position of a node that is added twice.
     auto& members = set_members_[set_];
-    if (members.insert(id).second) set_->push_back(id);
+    if (members.insert(id).second) {
+      set_->push_back(id);
+      ++members_;
+    }
   }
 
   void data(std::string_view text, const std::string& file, long line) {
@@ -364,6 +391,7 @@ class DeckReader {
           if (!other)
             throw input_error(file, line, "*NSET entry " + quote_token(f) +
                                               ": neither a node number nor an earlier node set");
+          count_members(static_cast<long long>(other->size()), file, line);
           const std::vector<long long> copy = *other;  // the set may be the one being filled
           for (long long id : copy) add_node_to_set(id);
         }
@@ -375,10 +403,12 @@ class DeckReader {
         const auto a = detail::parse_integer(fields[0]);
         const auto b = detail::parse_integer(fields[1]);
         const auto s = fields.size() == 3 ? detail::parse_integer(fields[2]) : std::optional<long long>(1);
-        if (!a || !b || !s || *s < 1 || *b < *a)
+        if (!a || !b || !s || *a < 1 || *s < 1 || *b < *a)
           throw input_error(file, line, "*NSET, GENERATE line " + quote_token(text) +
-                                            ": expected integers first <= last and increment >= 1");
-        for (long long id = *a; id <= *b; id += *s) add_node_to_set(id);
+                                            ": expected integers 1 <= first <= last and increment >= 1");
+        const long long count = (*b - *a) / *s + 1;  // no overflow: 1 <= a <= b
+        count_members(count, file, line);
+        for (long long k = 0; k < count; ++k) add_node_to_set(*a + k * *s);
         break;
       }
       case Block::none:
@@ -394,6 +424,8 @@ class DeckReader {
   std::map<const std::vector<long long>*, std::set<long long>> set_members_;
   int depth_ = 0;
   bool stopped_ = false;
+  std::vector<std::filesystem::path> open_;  // the files being read, outermost first
+  long long members_ = 0;                    // nodes in all node sets
 };
 
 }  // namespace
