@@ -37,7 +37,8 @@ foreach(entry ${_rub_fuzz_harnesses})
   target_compile_options(${target} PRIVATE -Wall -Wextra)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
     ${PROJECT_SOURCE_DIR}/libs/model/src ${PROJECT_SOURCE_DIR}/libs/elements/src
-    ${PROJECT_SOURCE_DIR}/libs/cases/src)
+    ${PROJECT_SOURCE_DIR}/libs/cases/src
+    ${PROJECT_SOURCE_DIR}/tests/support)  # gap_oscillator_case.hpp (fuzz_checkpoint)
   target_link_libraries(${target} PRIVATE ${lib})
   if(RUB_FUZZ)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)

@@ -2,38 +2,15 @@
 // a short march from the restored state), on a forced gap oscillator with a
 // history-free contact element and a dashpot, as --restart does.
 #include "checkpoint.hpp"
+#include "gap_oscillator_case.hpp"
 #include "harness.hpp"
 #include "rub/cases/case.hpp"
 #include "rub/model/error.hpp"
 
 namespace {
 
-const char* const kCase = R"(title = "gap oscillator"
-[model]
-mass = [[1.0]]
-stiffness = [[1.0]]
-dofs = ["q1"]
-[speed]
-omega = 1.1
-[[element]]
-type = "gap_spring"
-dof = "q1"
-gap = 1.0
-stiffness = 4.0
-[[element]]
-type = "dashpot"
-dof = "q1"
-c = 0.05
-[[element]]
-type = "harmonic_force"
-dof = "q1"
-amplitude = 0.5
-[timedomain]
-duration = 2.0
-dt_max = 0.02
-[output]
-interval = 0.05
-)";
+const std::string kCase =
+    rub::test::gap_oscillator_case("duration = 2.0\ndt_max = 0.02\n", "interval = 0.05\n");
 
 }  // namespace
 

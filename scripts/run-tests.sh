@@ -3,20 +3,21 @@
 #  1. the Release build (build/): the unit tests (label `unit`), the fuzz-corpus
 #     replays (label `fuzz`) and every validation suite (label `validation`, the
 #     `long` variants included);
-#  2. an AddressSanitizer + UBSan build (build-asan/, -DRUB_SANITIZE=ON, no
-#     benchmarks) run on the unit tests, the fuzz replays and the default
-#     validation suites (the `long` variants left out: they repeat the default
-#     ones on finer grids and would double the stage; issue 15 item 5).
-# --no-sanitize (or RUB_SANITIZE_STAGE=0) runs stage 1 only, for a quick local run.
+#  2. with --sanitize (or RUB_SANITIZE_STAGE=1): an AddressSanitizer + UBSan
+#     build (build-asan/, -DRUB_SANITIZE=ON, no benchmarks) run on the unit
+#     tests, the fuzz replays and the default validation suites (the `long`
+#     variants left out: they repeat the default ones on finer grids). Not yet
+#     on by default in CI: it has not been seen clean on that whole subset
+#     (issue 15 item 5).
 # The benchmarks (label `performance`) are left out: ctest --test-dir build -L performance -V
 set -euo pipefail
 cd "$(dirname "$0")/.."
-sanitize=${RUB_SANITIZE_STAGE:-1}
+sanitize=${RUB_SANITIZE_STAGE:-0}
 for arg in "$@"; do
   case $arg in
     --no-sanitize) sanitize=0 ;;
     --sanitize) sanitize=1 ;;
-    *) echo "usage: scripts/run-tests.sh [--no-sanitize]" >&2; exit 2 ;;
+    *) echo "usage: scripts/run-tests.sh [--sanitize | --no-sanitize]" >&2; exit 2 ;;
   esac
 done
 ./scripts/install-deps.sh

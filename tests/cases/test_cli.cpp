@@ -2,9 +2,6 @@
 // --check printing the resolved case and running nothing, exit statuses.
 #include <doctest/doctest.h>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -14,43 +11,17 @@
 #include <vector>
 
 #include "rub/cases/case.hpp"
+#include "spawn.hpp"
 
-extern char** environ;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rub::test::Run;
+using rub::test::slurp;
 
 Run run(const char* exe, const std::vector<std::string>& args) {
-  const fs::path d = fs::temp_directory_path() / ("rub_test_cli_" + std::to_string(getpid()));
-  fs::create_directories(d);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, (d / "out").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, (d / "err").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<std::string> all = {exe};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  REQUIRE(posix_spawn(&pid, exe, &actions, nullptr, argv.data(), environ) == 0);
-  posix_spawn_file_actions_destroy(&actions);
-  int status = 0;
-  REQUIRE(waitpid(pid, &status, 0) == pid);
-  REQUIRE(WIFEXITED(status));
-  return {WEXITSTATUS(status), slurp(d / "out"), slurp(d / "err")};
+  return rub::test::run_captured(exe, args, fs::temp_directory_path() / ("rub_test_cli_" + std::to_string(getpid())));
 }
 
 const std::string kExample = std::string(RUB_EXAMPLES_DIR) + "/jeffcott_snub.toml";

@@ -25,6 +25,7 @@
 #include <sstream>
 #include <thread>
 
+#include "gap_oscillator_case.hpp"
 #include "rub/cases/case.hpp"
 #include "rub/cases/output_folder.hpp"
 #include "rub/cases/transient_job.hpp"
@@ -197,36 +198,9 @@ class PoisonAfter final : public rub::Element {
   double t_bad_, bad_;
 };
 
-const char* const kGap = R"(title = "gap oscillator"
-[model]
-mass = [[1.0]]
-stiffness = [[1.0]]
-dofs = ["q1"]
-[speed]
-omega = 1.1
-[[element]]
-type = "gap_spring"
-dof = "q1"
-gap = 1.0
-stiffness = 4.0
-[[element]]
-type = "dashpot"
-dof = "q1"
-c = 0.05
-[[element]]
-type = "harmonic_force"
-dof = "q1"
-amplitude = 0.5
-[timedomain]
-duration = 20.0
-dt_max = 0.02
-tolerance = 1.0e-7
-[output]
-interval = 0.05
-channels = ["q1", "q1:v"]
-fft_channels = ["q1"]
-checkpoint_interval = 3.0
-)";
+const std::string kGap = rub::test::gap_oscillator_case(
+    "duration = 20.0\ndt_max = 0.02\ntolerance = 1.0e-7\n",
+    "interval = 0.05\nchannels = [\"q1\", \"q1:v\"]\nfft_channels = [\"q1\"]\ncheckpoint_interval = 3.0\n");
 
 }  // namespace
 

@@ -4,10 +4,8 @@
 // forced steady state; fft.csv amplitudes; SIGINT through the executable.
 #include <doctest/doctest.h>
 
-#include <fcntl.h>
 #include <pty.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -19,13 +17,14 @@
 #include <sstream>
 #include <thread>
 
+#include "gap_oscillator_case.hpp"
 #include "history_writer.hpp"
 #include "rub/cases/case.hpp"
 #include "rub/cases/point_file.hpp"
 #include "rub/cases/transient_job.hpp"
 #include "scratch.hpp"
+#include "spawn.hpp"
 
-extern char** environ;
 namespace fs = std::filesystem;
 
 namespace {
@@ -100,36 +99,9 @@ interval = 0.01
 )";
 
 // Forced, damped, with a unilateral stop: non-linear and non-smooth.
-const std::string kGap = R"(title = "gap oscillator"
-[model]
-mass = [[1.0]]
-stiffness = [[1.0]]
-dofs = ["q1"]
-[speed]
-omega = 1.1
-[[element]]
-type = "gap_spring"
-dof = "q1"
-gap = 1.0
-stiffness = 4.0
-[[element]]
-type = "dashpot"
-dof = "q1"
-c = 0.05
-[[element]]
-type = "harmonic_force"
-dof = "q1"
-amplitude = 0.5
-[timedomain]
-duration = 60.0
-dt_max = 0.02
-tolerance = 1.0e-7
-[output]
-interval = 0.05
-channels = ["q1", "q1:v"]
-probes = true
-checkpoint_interval = 7.0
-)";
+const std::string kGap = rub::test::gap_oscillator_case(
+    "duration = 60.0\ndt_max = 0.02\ntolerance = 1.0e-7\n",
+    "interval = 0.05\nchannels = [\"q1\", \"q1:v\"]\nprobes = true\ncheckpoint_interval = 7.0\n");
 
 }  // namespace
 
@@ -425,20 +397,7 @@ TEST_CASE("a step collapse stops the run with exit 1; what was written stays val
 namespace {
 
 pid_t spawn_rubtm(const std::vector<std::string>& args, const fs::path& out_file) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_file.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  std::vector<std::string> all = {RUB_RUBTM};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& x : all) argv.push_back(x.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  REQUIRE(posix_spawn(&pid, RUB_RUBTM, &actions, nullptr, argv.data(), environ) == 0);
-  posix_spawn_file_actions_destroy(&actions);
-  return pid;
+  return rub::test::spawn(RUB_RUBTM, args, out_file);
 }
 
 }  // namespace
