@@ -11,6 +11,7 @@
 
 #include "rub/cases/case.hpp"
 #include "rub/model/error.hpp"
+#include "scratch.hpp"
 
 namespace fs = std::filesystem;
 using rub::Case;
@@ -24,7 +25,7 @@ namespace {
 const fs::path kExamples = RUB_EXAMPLES_DIR;
 
 fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("rub_test_cases_" + std::to_string(getpid())) / name;
+  const fs::path d = rub::test::process_dir("rub_test_cases_") / name;
   fs::create_directories(d);
   return d;
 }

@@ -21,7 +21,7 @@ using rub::test::Run;
 using rub::test::slurp;
 
 Run run(const char* exe, const std::vector<std::string>& args) {
-  return rub::test::run_captured(exe, args, fs::temp_directory_path() / ("rub_test_cli_" + std::to_string(getpid())));
+  return rub::test::run_captured(exe, args, rub::test::process_dir("rub_test_cli_"));
 }
 
 const std::string kExample = std::string(RUB_EXAMPLES_DIR) + "/jeffcott_snub.toml";
@@ -50,7 +50,7 @@ TEST_CASE("--help and --version") {
 }
 
 TEST_CASE("--check prints the resolved case, writes nothing, and it loads back") {
-  const fs::path out = fs::temp_directory_path() / ("rub_test_cli_check_" + std::to_string(getpid()));
+  const fs::path out = rub::test::process_dir("rub_test_cli_") / "check";
   fs::remove_all(out);
   const Run r = run(RUB_RUBTM, {kExample, "--check", "-o", out.string(), "--set", "timedomain.dt_max=5e-5"});
   CHECK(r.code == 0);
@@ -67,7 +67,7 @@ TEST_CASE("--check prints the resolved case, writes nothing, and it loads back")
 TEST_CASE("rubhb validates with --check and runs the Duffing example") {
   CHECK(run(RUB_RUBHB, {kExample, "--check"}).code == 0);
   CHECK(run(RUB_RUBHB, {kExample, "--check", "--set", "harmonic.harmonics=0"}).code == 2);
-  const fs::path out = fs::temp_directory_path() / ("rub_test_cli_hb_" + std::to_string(getpid()));
+  const fs::path out = rub::test::process_dir("rub_test_cli_") / "hb";
   const Run r = run(RUB_RUBHB, {std::string(RUB_EXAMPLES_DIR) + "/duffing.toml", "-o", out.string(), "--quiet"});
   CHECK(r.code == 0);
   CHECK(slurp(out / "frf.csv").rfind("omega,stable,q1:h0,q1:h1", 0) == 0);
@@ -91,7 +91,7 @@ TEST_CASE("rubhb validates with --check and runs the Duffing example") {
 }
 
 TEST_CASE("a rubhb point seeds rubtm, which stays on the periodic orbit (Duffing)") {
-  const fs::path out = fs::temp_directory_path() / ("rub_test_cli_seed_" + std::to_string(getpid()));
+  const fs::path out = rub::test::process_dir("rub_test_cli_") / "seed";
   fs::remove_all(out);
   const std::string duffing = std::string(RUB_EXAMPLES_DIR) + "/duffing.toml";
   REQUIRE(run(RUB_RUBHB, {duffing, "-o", (out / "hb").string(), "--set", "output.points=true", "--quiet"}).code == 0);

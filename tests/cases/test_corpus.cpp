@@ -11,11 +11,6 @@
 //   # case: <case path to pass instead of this file>  (optional)
 #include <doctest/doctest.h>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <optional>
 #include <filesystem>
@@ -24,7 +19,9 @@
 #include <string>
 #include <vector>
 
-extern char** environ;
+#include "scratch.hpp"
+#include "spawn.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -65,39 +62,6 @@ Entry parse(const fs::path& file) {
   return e;
 }
 
-struct Run {
-  int status = 0;
-  std::string err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-Run run_rubtm(const std::vector<std::string>& args, const fs::path& scratch) {
-  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<std::string> all = {RUB_RUBTM};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  Run r;
-  const int rc = posix_spawn(&pid, RUB_RUBTM, &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  REQUIRE(rc == 0);
-  REQUIRE(waitpid(pid, &r.status, 0) == pid);
-  r.err = slurp(err);
-  return r;
-}
-
 }  // namespace
 
 TEST_CASE("every corpus file is rejected with exit 2 and a message naming the file and line") {
@@ -107,7 +71,7 @@ TEST_CASE("every corpus file is rejected with exit 2 and a message naming the fi
     if (f.path().extension() == ".toml") files.push_back(f.path());
   std::sort(files.begin(), files.end());
   CHECK(files.size() >= 40);
-  const fs::path scratch = fs::temp_directory_path() / ("rub_test_corpus_" + std::to_string(getpid()));
+  const fs::path scratch = rub::test::process_dir("rub_test_corpus_");
   fs::create_directories(scratch);
   int checked = 0;
   for (const auto& file : files) {
@@ -117,11 +81,9 @@ TEST_CASE("every corpus file is rejected with exit 2 and a message naming the fi
     REQUIRE_FALSE(e.where.empty());
     std::vector<std::string> args = {e.case_arg, "-o", (scratch / "out").string()};
     args.insert(args.end(), e.args.begin(), e.args.end());
-    const Run r = run_rubtm(args, scratch);
+    const rub::test::Run r = rub::test::run_captured(RUB_RUBTM, args, scratch);  // no signal
     CAPTURE(r.err);
-    CHECK_FALSE(WIFSIGNALED(r.status));
-    REQUIRE(WIFEXITED(r.status));
-    CHECK(WEXITSTATUS(r.status) == 2);
+    CHECK(r.code == 2);
     CHECK(r.err.find(e.where) != std::string::npos);
     CHECK(r.err.find(e.expect) != std::string::npos);
     // One message, no stack of noise: a single line ending in a newline.

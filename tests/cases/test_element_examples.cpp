@@ -19,6 +19,7 @@
 #include "rub/cases/case.hpp"
 #include "rub/elements/damping.hpp"
 #include "rub/elements/factory.hpp"
+#include "scratch.hpp"
 
 using namespace rub;
 namespace fs = std::filesystem;
@@ -48,7 +49,7 @@ const std::string kCaseHead = "title = \"declaration example\"\n" + model_table(
                               "[speed]\nomega = 100.0\n";
 
 struct Folder {
-  fs::path dir = fs::temp_directory_path() / ("rub_test_examples_" + std::to_string(getpid()));
+  fs::path dir = rub::test::process_dir("rub_test_examples_");
   Folder() {
     fs::create_directories(dir);
     std::ofstream(dir / "force.csv") << "t,force\n0.0,0.0\n1.0,10.0\n";

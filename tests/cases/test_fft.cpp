@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "rub/cases/fft.hpp"
+#include "scratch.hpp"
 
 TEST_CASE("bin-centred sinusoids give their amplitudes") {
   const double dt = 1e-3;
@@ -32,7 +33,7 @@ TEST_CASE("bin-centred sinusoids give their amplitudes") {
 }
 
 TEST_CASE("fft.csv from the columns of a history file over a window") {
-  const auto d = std::filesystem::temp_directory_path() / ("rub_test_fft_" + std::to_string(getpid()));
+  const auto d = rub::test::process_dir("rub_test_fft_");
   std::filesystem::create_directories(d);
   {
     std::ofstream h(d / "history.csv");

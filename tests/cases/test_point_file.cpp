@@ -9,12 +9,13 @@
 
 #include "rub/cases/point_file.hpp"
 #include "rub/model/error.hpp"
+#include "scratch.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 fs::path scratch() {
-  const fs::path d = fs::temp_directory_path() / ("rub_test_points_" + std::to_string(getpid()));
+  const fs::path d = rub::test::process_dir("rub_test_points_");
   fs::create_directories(d);
   return d;
 }

@@ -15,6 +15,7 @@
 #include "rub/cases/study.hpp"
 #include "rub/cases/study_run.hpp"
 #include "rub/cases/study_threshold.hpp"
+#include "scratch.hpp"
 
 namespace fs = std::filesystem;
 using rub::testing::input_error_of;
@@ -24,8 +25,7 @@ namespace {
 // A scratch folder per test process (ctest -j runs several test programs at once),
 // removed when the process ends.
 const fs::path& scratch_root() {
-  static const fs::path root =
-      fs::temp_directory_path() / ("rub_test_study." + std::to_string(getpid()));
+  static const fs::path root = rub::test::process_dir("rub_test_study.");
   static const struct Cleanup {
     ~Cleanup() {
       std::error_code ec;

@@ -14,6 +14,7 @@
 
 #include "input_error_of.hpp"
 #include "rub/elements/blade_law.hpp"
+#include "scratch.hpp"
 
 using namespace rub;
 using rub::testing::input_error_of;
@@ -212,7 +213,7 @@ TEST_CASE("build checks name the table, the line and the key") {
   // Unloading that does not reach the largest load, from a CSV file: file and line.
   {
     const auto path =
-        std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "_short_unload.csv");
+        rub::test::process_dir("rub_test_blade_law_") / "short_unload.csv";
     std::ofstream(path) << "s, P\n0, 0\n0.5e-4, 1000\n1e-4, 2000\n";
     PlasticRadialLawParams p;
     p.loading = loading_table();

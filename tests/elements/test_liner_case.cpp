@@ -16,6 +16,7 @@
 #include "map_params.hpp"
 #include "rub/elements/contact_kernel.hpp"
 #include "rub/elements/liner_case.hpp"
+#include "scratch.hpp"
 
 using namespace rub;
 using rub::testing::input_error_of;
@@ -50,7 +51,7 @@ StageGeometry geometry() {
 }
 
 std::filesystem::path scratch(const std::string& name, const std::string& text) {
-  const auto p = std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "_" + name);
+  const auto p = rub::test::process_dir("rub_test_liner_case_") / name;
   std::ofstream(p) << text;
   return p;
 }

@@ -14,6 +14,7 @@
 #include "map_params.hpp"
 #include "rub/model/error.hpp"
 #include "rub/model/modal.hpp"
+#include "scratch.hpp"
 
 using namespace rub;
 using rub::testing::MapParams;
@@ -31,7 +32,7 @@ double quadrature_theta(const SpeedSchedule& s, double t, int n = 20000) {
 }
 
 std::filesystem::path write_file(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "_" + name);
+  const auto path = rub::test::process_dir("rub_test_schedule_") / name;
   std::ofstream(path) << text;
   return path;
 }

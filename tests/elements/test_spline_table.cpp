@@ -11,6 +11,7 @@
 
 #include "input_error_of.hpp"
 #include "rub/elements/spline_table.hpp"
+#include "scratch.hpp"
 
 using namespace rub;
 using rub::testing::input_error_of;
@@ -19,7 +20,7 @@ namespace {
 
 std::filesystem::path write_file(const std::string& name, const std::string& text) {
   const auto path =
-      std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "_" + name);
+      rub::test::process_dir("rub_test_spline_") / name;
   std::ofstream(path) << text;
   return path;
 }

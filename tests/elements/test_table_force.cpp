@@ -12,13 +12,13 @@
 #include "element_test_support.hpp"
 #include "map_params.hpp"
 #include "rub/elements/factory.hpp"
+#include "scratch.hpp"
 
 using namespace rub;
 using namespace rub::testing;
 
 TEST_CASE("table force: linear interpolation, held outside the table") {
-  const auto file = std::filesystem::temp_directory_path() /
-                    ("rub_test_force_" + std::to_string(getpid()) + ".csv");
+  const auto file = rub::test::process_dir("rub_test_force_") / "force.csv";
   std::ofstream(file) << "t,force\n0.0,0.0\n1.0,10.0\n3.0,-10.0\n";
   Eigen::MatrixXd mm = Eigen::MatrixXd::Identity(2, 2);
   const LinearModel model = model_of({"disk.x", "disk.y"}, mm, mm);

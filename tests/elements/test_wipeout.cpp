@@ -15,6 +15,7 @@
 #include "liner_test_support.hpp"
 #include "rub/elements/liner_track.hpp"
 #include "rub/elements/wipeout.hpp"
+#include "scratch.hpp"
 
 using namespace rub;
 using namespace rub::testing;
@@ -155,15 +156,15 @@ TEST_CASE("a table filled from the formula agrees with it; leaving the table ask
 TEST_CASE(
     "table files: rows of depth then forces at the speeds of the first row; errors name file and "
     "line") {
-  const auto dir = std::filesystem::temp_directory_path();
-  const auto good = dir / (std::to_string(getpid()) + "_wipeout.csv");
+  const auto dir = rub::test::process_dir("rub_test_wipeout_");
+  const auto good = dir / "wipeout.csv";
   std::ofstream(good)
       << "# wipeout force, N\ndepth_m, 100, 200\n0, 0, 0\n1e-5, 1.5, 6\n2e-5, 3, 12\n";
   const WipeoutTable t = read_wipeout_table(good, "[element 2] wipeout_table");
   CHECK(t.speeds == std::vector<double>{100.0, 200.0});
   CHECK(t.depths.size() == 3);
   CHECK(t.forces[5] == 12.0);
-  const auto bad = dir / (std::to_string(getpid()) + "_wipeout_bad.csv");
+  const auto bad = dir / "wipeout_bad.csv";
   std::ofstream(bad) << "depth_m, 100, 200\n0, 0, 0\n1e-5, 1.5\n";
   try {
     read_wipeout_table(bad, "[element 2] wipeout_table");

@@ -13,6 +13,7 @@
 #include "rub/model/error.hpp"
 #include "input_error_of.hpp"
 #include "rub/model/linear_model.hpp"
+#include "scratch.hpp"
 
 namespace rub::test {
 
@@ -22,15 +23,10 @@ inline std::filesystem::path data_dir() { return RUB_MODEL_TEST_DATA; }
 inline std::filesystem::path scratch_dir() {
   struct Scratch {
     std::filesystem::path dir;
-    Scratch()
-        : dir(std::filesystem::temp_directory_path() /
-              ("rub_model_tests_" + std::to_string(::getpid()))) {
-      std::filesystem::remove_all(dir);
-      std::filesystem::create_directories(dir);
-    }
+    Scratch() : dir(scratch_dir("rub_model_tests_", "files")) {}
     ~Scratch() {
       std::error_code ignored;
-      std::filesystem::remove_all(dir, ignored);
+      std::filesystem::remove_all(dir.parent_path(), ignored);
     }
   };
   static const Scratch scratch;

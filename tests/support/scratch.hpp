@@ -11,10 +11,16 @@
 
 namespace rub::test {
 
+// temp/<prefix><pid>, created (not emptied): this test process's folder.
+inline std::filesystem::path process_dir(const std::string& prefix) {
+  const std::filesystem::path d = std::filesystem::temp_directory_path() / (prefix + std::to_string(getpid()));
+  std::filesystem::create_directories(d);
+  return d;
+}
+
 // temp/<prefix><pid>/<name>, emptied and created.
 inline std::filesystem::path scratch_dir(const std::string& prefix, const std::string& name) {
-  const std::filesystem::path d =
-      std::filesystem::temp_directory_path() / (prefix + std::to_string(getpid())) / name;
+  const std::filesystem::path d = process_dir(prefix) / name;
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d;
