@@ -69,3 +69,8 @@ add_test(NAME test_results_h5
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_results_h5.py $<TARGET_FILE:rubstudy>
                  ${PROJECT_SOURCE_DIR}/data/examples $<TARGET_FILE:rubtm> $<TARGET_FILE:rubhb>)
 set_tests_properties(test_results_h5 PROPERTIES LABELS "unit" TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# rubhb on periodic problems only, the frozen liner (spawns rubtm and rubhb).
+rub_add_test(test_hb_periodic SOURCES test_hb_periodic.cpp LIBS rub::cases)
+target_compile_definitions(test_hb_periodic PRIVATE RUB_RUBTM="$<TARGET_FILE:rubtm>" RUB_RUBHB="$<TARGET_FILE:rubhb>")
+add_dependencies(test_hb_periodic rubtm rubhb)

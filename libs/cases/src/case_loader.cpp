@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
+#include "harmonic_periodic.hpp"
 #include "model_section.hpp"
 #include "overrides.hpp"
 #include "rub/cases/case.hpp"
@@ -179,8 +181,10 @@ Case build_case(toml::table& root, CaseContext& ctx, const std::filesystem::path
     if (init.has("velocity")) read_dof_values(init.child("velocity"), "", model, &c.v0);
   }
 
+  std::vector<std::string> element_locations;
   if (top.has("element")) {
     for (const TomlParams& e : top.children("element")) {
+      element_locations.push_back(e.locate_table());
       c.element_types.push_back(e.string("type"));
       c.elements.push_back(make_element(e, model));
       e.check_unknown();
@@ -193,7 +197,15 @@ Case build_case(toml::table& root, CaseContext& ctx, const std::filesystem::path
       top.allow(section);
     }
   bind_timedomain(top.child("timedomain"), options.purpose, &c.timedomain, &c.duration);
-  bind_harmonic(top.child("harmonic"), c.schedule->at(0.0).omega, &c.harmonic);
+  const TomlParams harmonic = top.child("harmonic");
+  bind_harmonic(harmonic, c.schedule->at(0.0).omega, &c.harmonic);
+  std::optional<double> freeze_time;
+  if (harmonic.has("freeze_time")) {
+    freeze_time = harmonic.number("freeze_time");
+    if (!std::isfinite(*freeze_time)) throw harmonic.error("freeze_time", "must be finite");
+  }
+  if (options.purpose == CasePurpose::harmonic)
+    make_periodic_for_harmonic(&c, freeze_time, element_locations, top.locate("speed"));
   if (model.speed_dependent() && !c.damping.empty()) {
     std::ostringstream refresh;
     refresh << c.timedomain.omega_refresh;

@@ -6,10 +6,11 @@
 
 #include "element_support.hpp"
 #include "rub/elements/element_declaration.hpp"
+#include "rub/elements/periodicity.hpp"
 
 namespace rub {
 
-class HarmonicForce final : public Element {
+class HarmonicForce final : public Element, public HarmonicFreeze {
  public:
   explicit HarmonicForce(const HarmonicForceParams& p)
       : dof_(p.dof),
@@ -28,8 +29,20 @@ class HarmonicForce final : public Element {
   Traits traits() const override {
     Traits t;
     t.state_independent = true;
+    t.periodic = order_ == std::round(order_);  // over one revolution
     return t;
   }
+  // Periodic over `revolutions` revolutions when order * revolutions is an integer
+  // (a fractional order needs [harmonic] nu: order 0.5 with nu = 2).
+  std::string aperiodic_reason(int revolutions) const override {
+    const double k = order_ * revolutions;
+    if (k == std::round(k)) return {};
+    return describe_ + " order = " + detail::format_number(order_) +
+           ": cos(order theta) is not periodic over the " + std::to_string(revolutions) +
+           " revolution(s) harmonic balance samples ([harmonic] nu = " +
+           std::to_string(revolutions) + "); order * nu must be an integer";
+  }
+  std::unique_ptr<Element> frozen(std::optional<double>) const override { return nullptr; }
   std::string describe() const override { return describe_; }
   Status evaluate(const Step& step, ConstVec, ConstVec, const History*, Vec force, Mat* dfdq,
                   Mat* dfdv, History*) const override {

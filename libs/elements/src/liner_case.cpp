@@ -232,7 +232,8 @@ const TableDeclaration& liner_declaration() {
                {.name = "frozen",
                 .kind = KeyKind::boolean,
                 .fallback = decl::value(false),
-                .meaning = "nothing is removed (rubhb: the liner is a surface at the given wear)"},
+                .meaning = "nothing is removed, no wipeout: the liner is a surface at the given "
+                           "wear (rubhb freezes every liner)"},
                {.name = "wear_file",
                 .kind = KeyKind::path,
                 .fallback = decl::absent("none: a virgin liner"),
@@ -251,7 +252,8 @@ const TableDeclaration& liner_declaration() {
                 .meaning = "which element's wear in wear_file"}},
       .rules = {"give at most one of cut_law, cut_law_file, cut_stiffness (none: never cut)",
                 "cells >= 2 per blade; a segment taper of at least 2 cells",
-                "in rubhb a liner must be frozen"}};
+                "rubhb freezes a liner at its given wear (wear_file, else virgin) and says so in "
+                "its notes"}};
   return d;
 }
 
@@ -340,12 +342,15 @@ std::shared_ptr<const TipNormalLaw> read_tip_law(const DeclaredParams& element,
     for (const auto& t : s.tracks) f.tracks.push_back(t.name);
     f.cells = static_cast<int>(cells);
     f.depth = p.number("depth");
-    s.initial_wear = read_wear_file(f);
+    double t = 0.0;
+    s.initial_wear = read_wear_file(f, &t);
+    s.initial_wear_source = "the wear of " + f.file.string() + " (element " +
+                            std::to_string(f.element) + ", t = " + detail::format_number(t) + " s)";
   }
   return std::make_shared<LinerLaw>(s);
 }
 
-std::vector<std::vector<double>> read_wear_file(const WearFileSpec& spec) {
+std::vector<std::vector<double>> read_wear_file(const WearFileSpec& spec, double* time) {
   const std::string file = spec.file.string();
   check_input_file(spec.file, kMaxTableFileBytes, "wear file");
   std::ifstream in(spec.file);
@@ -418,6 +423,7 @@ std::vector<std::vector<double>> read_wear_file(const WearFileSpec& spec) {
     any = true;
   }
   if (!header) throw input_error(file, no, spec.key + ": empty wear file");
+  if (time) *time = t_use;
   for (std::size_t k = 0; k < out.size(); ++k)
     for (std::size_t j = 0; j < cells; ++j)
       if (out[k][j] < 0.0)

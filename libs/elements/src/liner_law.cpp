@@ -124,7 +124,8 @@ Status LinerLaw::evaluate(const Step& step, const TipKinematics& in, const Histo
   o.dfriction_dE = r.friction_e, o.dfriction_dphi = r.friction_phi;
   o.dcut_dE = r.cut_e, o.dcut_dphi = r.cut_phi;
   o.contact = r.load > 0.0 || r.cut > 0.0;
-  if (!wipeout_.empty() && wipeout_[p].active() && r.cut > 0.0) {
+  // A frozen liner removes nothing, so it has no wipeout (PHYSICS.md 11(g)).
+  if (!wipeout_.empty() && wipeout_[p].active() && r.cut > 0.0 && !tracks_[p].params().frozen) {
     WipeoutForce f;
     const Status ws = wipeout_[p].force(r.cut, omega * in.radius, &f);
     if (ws != Status::ok) return ws;
@@ -172,6 +173,39 @@ void LinerLaw::wear_map(const History& committed, int track, std::span<double> o
 double LinerLaw::removed_volume(const History& committed, int track) const {
   const auto& c = static_cast<const LinerLawHistory&>(committed);
   return tracks_[size_t(track)].removed_volume(c.tracks[size_t(track)]);
+}
+
+}  // namespace rub
+
+namespace rub {
+
+std::string LinerLaw::aperiodic_reason() const {
+  for (const LinerTrack& t : tracks_)
+    if (!t.params().frozen)
+      return (p_.where.empty() ? std::string("liner") : p_.where + " liner") +
+             ".frozen = false: the liner wears in time (removal, wipeout" +
+             (t.params().tip_wear_ratio > 0.0 ? ", tip wear" : "") + ")";
+  return {};
+}
+
+std::shared_ptr<const TipNormalLaw> LinerLaw::frozen() const {
+  LinerLawParams p = p_;
+  for (LinerTrackParams& t : p.tracks) t.frozen = true;
+  return std::make_shared<LinerLaw>(std::move(p));
+}
+
+std::string LinerLaw::frozen_note() const {
+  if (tracks_.empty() || !aperiodic_reason().empty()) return {};
+  const bool plastic = blade_->has_history();
+  return "the liner is frozen at " +
+         (p_.initial_wear_source.empty() ? std::string("its virgin surface")
+                                         : p_.initial_wear_source) +
+         ": harmonic balance removes nothing and has no wipeout" +
+         (p_.tracks.front().tip_wear_ratio > 0.0 ? " and no tip wear" : "") +
+         "; the blade law is the contact law against that surface" +
+         (plastic ? ", its plasticity marched over the samples (two periods from the initial "
+                    "history, the second kept)"
+                  : "");
 }
 
 }  // namespace rub

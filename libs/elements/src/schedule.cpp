@@ -23,6 +23,7 @@ class ConstantSpeed final : public SpeedSchedule {
   std::string describe() const override {
     return "constant " + detail::format_number(omega_) + " rad/s";
   }
+  bool constant() const override { return true; }
 
  private:
   double omega_, phase_;
@@ -38,6 +39,7 @@ class LinearRamp final : public SpeedSchedule {
     theta_offset_ = phase - integral(0.0);
   }
   std::optional<SweepReference> sweep_reference() const override { return reference_; }
+  bool constant() const override { return w0_ == w1_; }
   Instant at(double t) const override {
     const double omega = t < t0_ ? w0_ : (t < t1_ ? w0_ + a_ * (t - t0_) : w1_);
     const double omega_dot = (t >= t0_ && t < t1_) ? a_ : 0.0;

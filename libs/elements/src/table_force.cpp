@@ -7,12 +7,13 @@
 
 #include "element_support.hpp"
 #include "rub/elements/element_declaration.hpp"
+#include "rub/elements/periodicity.hpp"
 #include "table_file.hpp"
 
 namespace rub {
 namespace {
 
-class TableForce final : public Element {
+class TableForce final : public Element, public HarmonicFreeze {
  public:
   explicit TableForce(const TableForceParams& p)
       : dof_(p.dof), t_(p.t), f_(p.force), description_(detail::describe_element(p.where, "table_force")) {
@@ -32,8 +33,13 @@ class TableForce final : public Element {
   Traits traits() const override {
     Traits t;
     t.state_independent = true;
+    t.periodic = false;  // a force in time, not in the rotor angle
     return t;
   }
+  std::string aperiodic_reason(int) const override {
+    return description_ + " file: a force tabulated in time is not periodic in the rotor angle";
+  }
+  std::unique_ptr<Element> frozen(std::optional<double>) const override { return nullptr; }
   std::string describe() const override { return description_; }
   Status evaluate(const Step& step, ConstVec, ConstVec, const History*, Vec force, Mat* dfdq,
                   Mat* dfdv, History*) const override {

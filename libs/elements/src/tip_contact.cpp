@@ -3,6 +3,8 @@
 // tip_contact_point.cpp.
 #include "rub/elements/tip_contact.hpp"
 
+#include <optional>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -195,10 +197,12 @@ TipContact::TipContact(const TipContactParams& p)
   max_columns_ = columns;
   has_history_ = law_->initial_history(blades_, per_blade_) != nullptr;
   law_probes_ = law_->point_probe_names();
+  periodic_ = profile_.aperiodic_reason().empty() && law_->aperiodic_reason().empty();
 }
 
 Traits TipContact::traits() const {
   Traits t;
+  t.periodic = periodic_;
   t.smooth = false;
   t.uses_velocity = friction_.sense == FrictionSense::sliding;
   t.has_history = has_history_;
@@ -280,6 +284,40 @@ double TipContact::step_hint(const Step& step, ConstVec q, ConstVec v,
 
 std::unique_ptr<Element> make_tip_contact(const TipContactParams& p) {
   return std::make_unique<TipContact>(p);
+}
+
+}  // namespace rub
+
+namespace rub {
+
+std::string TipContact::aperiodic_reason(int revolutions) const {
+  (void)revolutions;  // a moving profile or a wearing liner is aperiodic over any period
+  std::string r = profile_.aperiodic_reason();
+  if (r.empty()) r = law_->aperiodic_reason();
+  return r;
+}
+
+std::unique_ptr<Element> TipContact::frozen(std::optional<double> t) const {
+  auto c = std::make_unique<TipContact>(*this);
+  if (!profile_.aperiodic_reason().empty()) {
+    if (!t) return nullptr;
+    c->profile_ = profile_.frozen_at(*t);
+    c->held_note_ = "the casing profiles are held at their state at t = " +
+                    detail::format_number(*t) + " s ([harmonic] freeze_time)";
+  }
+  if (!law_->aperiodic_reason().empty()) {
+    c->law_ = law_->frozen();
+    if (!c->law_) return nullptr;
+  }
+  c->periodic_ = true;
+  return c;
+}
+
+std::string TipContact::frozen_note() const {
+  std::string note = held_note_;
+  const std::string law = law_->frozen_note();
+  if (!law.empty()) note += (note.empty() ? "" : "; ") + law;
+  return note.empty() ? note : description_ + ": " + note;
 }
 
 }  // namespace rub

@@ -57,6 +57,12 @@ class CasingProfile {
   // at a kink, a segment edge or a ramp's step, the slope of the piece phi is in).
   double reduction(double phi, double t, double* slope) const;
   bool empty() const { return profiles_.empty(); }
+  // Harmonic balance (periodicity.hpp; casing_profile_freeze.cpp): empty when no
+  // profile moves in time, else the first moving one's key and why.
+  std::string aperiodic_reason() const;
+  // The profiles held at their state at time t (s): angles turned by
+  // angular_speed t, heights grown to their value at t, offsets moved; constant in time.
+  CasingProfile frozen_at(double t) const;
 
  private:
   static double one(const CasingProfileParams& p, double phi, double t, double* slope);

@@ -65,6 +65,12 @@ struct Traits {
   bool has_history = false;        // initial_history() is non-null
   bool smooth = true;              // C1 in q and v (false: piecewise; solvers limit steps)
   bool state_independent = false;  // an external load p(t): force depends on the Instant only
+  // Periodic in the rotor angle: at a constant speed W the force depends on t only
+  // through theta = W t, with period 2 pi (harmonic balance samples one period).
+  // false: it moves in time on its own (an advancing casing, a table in time, wear);
+  // such an element says which key makes it so (periodicity.hpp) and rubhb refuses
+  // it or holds it frozen (issue 16 item 4).
+  bool periodic = true;
 };
 
 // Evolving quantities of one element. Owned by the caller, never by the element.

@@ -57,6 +57,7 @@ struct WearFileSpec {
   int cells = 0;
   double depth = 0.0;
 };
-std::vector<std::vector<double>> read_wear_file(const WearFileSpec& spec);
+// *time (may be null) receives the snapshot's time (s).
+std::vector<std::vector<double>> read_wear_file(const WearFileSpec& spec, double* time = nullptr);
 
 }  // namespace rub

@@ -56,6 +56,8 @@ struct LinerLawParams {
   // Per track, the wear to start from (frozen liners; a restart from a wear map);
   // empty: virgin. Each has the track's cell count.
   std::vector<std::vector<double>> initial_wear{};
+  // Where initial_wear came from, for notes ("the wear of run/wear.csv at t = 0.5 s").
+  std::string initial_wear_source{};
   std::string where{};
 };
 
@@ -87,6 +89,11 @@ class LinerLaw final : public TipNormalLaw, public LinerWear {
                     std::span<double> values) const override;
   bool smooth() const override { return false; }
   std::string describe() const override;
+  // A liner that is not frozen wears in time; frozen() is this law with every
+  // track frozen at its initial wear (PHYSICS.md 11(g)).
+  std::string aperiodic_reason() const override;
+  std::shared_ptr<const TipNormalLaw> frozen() const override;
+  std::string frozen_note() const override;
 
   int wear_tracks() const override { return static_cast<int>(tracks_.size()); }
   const LinerTrack& wear_track(int track) const override { return tracks_[size_t(track)]; }

@@ -58,6 +58,8 @@ class SpeedSchedule {
   virtual std::string describe() const = 0;
   // A linear sweep's reference; nullopt for every other schedule.
   virtual std::optional<SweepReference> sweep_reference() const { return std::nullopt; }
+  // The speed is the same at every t (harmonic balance needs it without a speed range).
+  virtual bool constant() const { return false; }
 };
 
 // Builds the schedule of a [speed] table (schedule = constant | ramp | sweep | table).

@@ -56,6 +56,7 @@
 #include "rub/elements/contact_kernel.hpp"
 #include "rub/elements/contact_points.hpp"
 #include "rub/elements/element.hpp"
+#include "rub/elements/periodicity.hpp"
 #include "rub/elements/sparse_jacobian.hpp"
 #include "rub/elements/tip_normal_law.hpp"
 
@@ -106,7 +107,10 @@ struct TipContactParams {
   std::string type = "tip_contact";      // for messages and describe()
 };
 
-class TipContact : public Element, public SparseJacobian, public ContactPoints {
+class TipContact : public Element,
+                   public SparseJacobian,
+                   public ContactPoints,
+                   public HarmonicFreeze {
  public:
   static constexpr int kMaxTipNodes = 8;
 
@@ -133,6 +137,13 @@ class TipContact : public Element, public SparseJacobian, public ContactPoints {
                       std::span<unsigned char> in_contact) const override;
   double step_hint(const Step& step, ConstVec q, ConstVec v,
                    const History* committed) const override;
+
+  // Harmonic balance (periodicity.hpp): a casing profile that moves in time or a
+  // liner that wears makes the stage aperiodic; frozen() holds the profiles at t
+  // (needs t) and freezes the liner at its initial wear (needs none).
+  std::string aperiodic_reason(int revolutions) const override;
+  std::unique_ptr<Element> frozen(std::optional<double> t) const override;
+  std::string frozen_note() const override;
 
   int blades() const { return blades_; }
   int points_per_blade() const { return per_blade_; }
@@ -184,6 +195,8 @@ class TipContact : public Element, public SparseJacobian, public ContactPoints {
   FrictionParams friction_;
   std::vector<std::string> law_probes_;
   int max_columns_ = 0;
+  bool periodic_ = true;
+  std::string held_note_;  // frozen(): what was held
   std::string description_;
 };
 

@@ -125,6 +125,13 @@ class TipNormalLaw {
   virtual bool smooth() const { return true; }
   // "penalty", "blade law", "liner", for messages.
   virtual std::string describe() const = 0;
+
+  // Harmonic balance (periodicity.hpp): why the law is not periodic in the rotor
+  // angle, naming the key (a liner that wears in time), or empty; a frozen copy
+  // (null: none); and what a frozen law holds, for the run's notes (empty: nothing).
+  virtual std::string aperiodic_reason() const { return {}; }
+  virtual std::shared_ptr<const TipNormalLaw> frozen() const { return nullptr; }
+  virtual std::string frozen_note() const { return {}; }
 };
 
 }  // namespace rub
