@@ -95,7 +95,7 @@ def sweep(plotdir, run0, run1):
     for run, lab in ((run0, "no friction"), (run1, "friction 0.1")):
         h = table(os.path.join(run, "history.csv"))
         hz, pk = envelope(h, tip(h, "y"))
-        ax.plot(hz, 1e6 * pk, label=lab)
+        ax.semilogy(hz, 1e6 * pk, label=lab)
     ax.set_xlabel("rotor speed (rev/s)")
     ax.set_ylabel("max |u_t| per revolution (um)")
     ax.set_title("Fig 12: sweep through mode 1 at EO 6, 3.5 %/s", fontsize=9)
@@ -113,17 +113,18 @@ def sweep(plotdir, run0, run1):
     ax[0].set_title("Figs 13, 14: contacts per revolution and blade 1 incursion (friction 0.1)",
                     fontsize=9)
     ax[1].plot(hz, 1e6 * inc)
-    ax[1].set_ylabel("max incursion (um)")
+    ax[1].set_ylabel("max incursion (um)\n(rows every 50 us)")
     ax[1].set_xlabel("rotor speed (rev/s)")
     save(fig, plotdir, "rotor12_fig13_contacts.png")
 
 
 def liner(plotdir, runs, psi):
     fig, ax = plt.subplots(figsize=(6.4, 3.4))
-    for run, lab in zip(runs, ("lean -%s" % psi, "no lean", "lean +%s" % psi)):
+    psi = "%g" % float(psi)
+    for run, lab in zip(runs, ("lean -" + psi, "no lean", "lean +" + psi)):
         h = table(os.path.join(run, "history.csv"))
         hz, pk = envelope(h, tip(h, "y"))
-        ax.plot(hz, 1e6 * pk, label=lab + " rad")
+        ax.plot(hz, 1e6 * pk, label=lab + (" rad" if "lean " in lab else ""))
     ax.set_xlabel("rotor speed (rev/s)")
     ax.set_ylabel("max |u_t| per revolution (um)")
     ax.set_title("Fig 15: liner 2 mm, clearance 5 um, advancing segment; lean", fontsize=9)
