@@ -43,6 +43,15 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
+def save(fig, plotdir, name):
+    """Lays out, writes plotdir/name at 110 dpi and closes the figure; returns the path."""
+    fig.tight_layout()
+    path = os.path.join(plotdir, name)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
 def read_csv(path):
     """Returns (header, columns) with columns a dict name -> list of floats;
     ([], {}) when the file does not exist."""
@@ -92,10 +101,7 @@ def plot_history(outdir, plotdir, channels, title):
             ax.grid(alpha=0.3)
         axes[-1, 0].set_xlabel("t [s]")
         fig.suptitle(title or "time history")
-        fig.tight_layout()
-        path = os.path.join(plotdir, "history.png")
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
+        path = save(fig, plotdir, "history.png")
         made.append(path)
     nodes = sorted({h[:-2] for h in names if h.endswith(".x") and h[:-2] + ".y" in cols})
     for node in nodes:
@@ -106,10 +112,7 @@ def plot_history(outdir, plotdir, channels, title):
         ax.set_ylabel(f"{node}.y [m]")
         ax.set_title(f"orbit of {node}")
         ax.grid(alpha=0.3)
-        fig.tight_layout()
-        path = os.path.join(plotdir, f"orbit_{node}.png")
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
+        path = save(fig, plotdir, f"orbit_{node}.png")
         made.append(path)
     return made
 
@@ -135,10 +138,7 @@ def plot_fft(outdir, plotdir, channels, title, marks=()):
     ax.set_title(title or "FFT")
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    path = os.path.join(plotdir, "fft.png")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    path = save(fig, plotdir, "fft.png")
     return [path]
 
 
@@ -199,10 +199,7 @@ def plot_frf(outdir, plotdir, channels, title):
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8, title="solid: stable, dashed: unstable", title_fontsize=7)
     fig.suptitle(title or "frequency response")
-    fig.tight_layout()
-    path = os.path.join(plotdir, "frf.png")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    path = save(fig, plotdir, "frf.png")
     made.append(path)
     return made
 
@@ -247,10 +244,7 @@ def plot_wear(outdir, plotdir, title):
                 label=f"element {key[0]} {key[1]} (t = {t_end:g} s)")
     ax.set_title(title or "liner wear map [um] around the casing")
     ax.legend(fontsize=8, loc="lower left", bbox_to_anchor=(-0.1, -0.12))
-    fig.tight_layout()
-    path = os.path.join(plotdir, "wear_polar.png")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    path = save(fig, plotdir, "wear_polar.png")
     made.append(path)
 
     fig, axes = plt.subplots(len(keys), 1, figsize=(9, 2.6 * len(keys) + 0.6), squeeze=False)
@@ -269,10 +263,7 @@ def plot_wear(outdir, plotdir, title):
         ax.set_title(f"element {key[0]}, track {key[1]}", fontsize=9)
     axes[-1, 0].set_xlabel("casing angle [deg]")
     fig.suptitle(title or "developed wear map (angle against time)")
-    fig.tight_layout()
-    path = os.path.join(plotdir, "wear_developed.png")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    path = save(fig, plotdir, "wear_developed.png")
     made.append(path)
     return made
 
@@ -295,10 +286,7 @@ def plot_contacts(outdir, plotdir, title):
     ax.set_title(title or "contacts per revolution")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    path = os.path.join(plotdir, "contacts.png")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    path = save(fig, plotdir, "contacts.png")
     return [path]
 
 

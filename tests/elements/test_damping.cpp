@@ -10,10 +10,13 @@
 #include "element_test_support.hpp"
 #include "gradient_check.hpp"
 #include "map_params.hpp"
+#include "modal_ratios.hpp"
 #include "rub/elements/factory.hpp"
 
 using namespace rub;
 using namespace rub::testing;
+
+using rub::testing::modal_ratios;
 
 namespace {
 
@@ -31,27 +34,6 @@ Eigen::MatrixXd dense_c(const Element& e, Index n) {
   SparseMatrix c(n, n);
   c.setFromTriplets(t.begin(), t.end());
   return Eigen::MatrixXd(c);
-}
-
-// Damping ratios of the modes of M a + C v + K q = 0, from the eigenvalues of the
-// first-order form, sorted by undamped frequency: zeta = -Re(s) / |s|.
-std::vector<double> modal_ratios(const Eigen::MatrixXd& m, const Eigen::MatrixXd& c,
-                                 const Eigen::MatrixXd& k) {
-  const Index n = m.rows();
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n, 2 * n);
-  a.topRightCorner(n, n).setIdentity();
-  a.bottomLeftCorner(n, n) = -m.inverse() * k;
-  a.bottomRightCorner(n, n) = -m.inverse() * c;
-  Eigen::EigenSolver<Eigen::MatrixXd> eig(a);
-  std::vector<std::pair<double, double>> modes;
-  for (Index i = 0; i < 2 * n; ++i) {
-    const auto s = eig.eigenvalues()[i];
-    if (s.imag() > 0) modes.push_back({std::abs(s), -s.real() / std::abs(s)});
-  }
-  std::sort(modes.begin(), modes.end());
-  std::vector<double> out;
-  for (auto& p : modes) out.push_back(p.second);
-  return out;
 }
 
 }  // namespace

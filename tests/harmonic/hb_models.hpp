@@ -28,6 +28,17 @@ inline LinearModel dense_model(const Eigen::MatrixXd& m, const Eigen::MatrixXd& 
                      "test model");
 }
 
+// The Duffing oscillator of the HB tests: q'' + 0.05 q' + q + 0.1 q^3 = 0.18 cos(W t),
+// whose curve over W in [0.8, 1.6] folds twice (an unstable middle branch).
+struct Duffing {
+  LinearModel model =
+      dense_model(Eigen::MatrixXd::Identity(1, 1), Eigen::MatrixXd::Identity(1, 1));
+  std::unique_ptr<Element> cubic = make_cubic_spring({0, kGround, 0.1, ""});
+  std::unique_ptr<Element> damper = make_dashpot({0, kGround, 0.05, ""});
+  std::unique_ptr<Element> load = make_harmonic_force({0, 0.18, 1.0, 0.0, ""});
+  std::vector<const Element*> elements() const { return {cubic.get(), damper.get(), load.get()}; }
+};
+
 // f = -c * (omega / omega_ref) * q^2 * v on one DOF (a speed-dependent van der
 // Pol-like damper): non-linear, uses velocity, depends explicitly on omega.
 class SpeedDamper final : public Element {

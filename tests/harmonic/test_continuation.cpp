@@ -16,15 +16,6 @@ using namespace rub;
 
 namespace {
 
-struct Duffing {
-  LinearModel model =
-      test::dense_model(Eigen::MatrixXd::Identity(1, 1), Eigen::MatrixXd::Identity(1, 1));
-  std::unique_ptr<Element> cubic = make_cubic_spring({0, kGround, 0.1, ""});
-  std::unique_ptr<Element> damper = make_dashpot({0, kGround, 0.05, ""});
-  std::unique_ptr<Element> load = make_harmonic_force({0, 0.18, 1.0, 0.0, ""});
-  std::vector<const Element*> elements() const { return {cubic.get(), damper.get(), load.get()}; }
-};
-
 // A cubic spring that fails (Status::fatal) above a speed: to lose a branch.
 class FailingAbove final : public Element {
  public:
@@ -45,7 +36,7 @@ class FailingAbove final : public Element {
 }  // namespace
 
 TEST_CASE("continuation passes both folds of a Duffing curve; the middle branch is unstable") {
-  Duffing d;
+  test::Duffing d;
   HarmonicOptions o;
   o.harmonics = 5;
   o.from_omega = 0.5;
@@ -99,7 +90,7 @@ TEST_CASE("continuation passes both folds of a Duffing curve; the middle branch 
 }
 
 TEST_CASE("a first point that does not converge ends with status and no points") {
-  Duffing d;
+  test::Duffing d;
   HarmonicOptions o;
   o.harmonics = 1;
   o.from_omega = 1.1;  // the linear start leads to a least-squares minimum that is no root
@@ -114,7 +105,7 @@ TEST_CASE("a first point that does not converge ends with status and no points")
 }
 
 TEST_CASE("a lost branch keeps the points already delivered") {
-  Duffing d;
+  test::Duffing d;
   FailingAbove failing(*d.cubic, 0.8);
   HarmonicOptions o;
   o.harmonics = 3;

@@ -30,7 +30,6 @@ long compare_along_branch(const LinearModel& model, std::vector<const Element*> 
   o.hill_solver = HillSolver::dense;
   HarmonicSystem sys(model, elements, o);
   std::vector<Solution> points;
-  std::vector<Eigen::VectorXd> xs;
   const auto summary = continuation(sys, o, [&](const Solution& s) { points.push_back(s); });
   REQUIRE_MESSAGE(summary.ok(), summary.message);
   REQUIRE(summary.turning_points >= 2);
@@ -131,18 +130,14 @@ TEST_CASE("Arnoldi Hill: a damped 40-DOF chain's exponents, as the dense method 
 }
 
 TEST_CASE("Arnoldi Hill agrees with dense Hill and shooting along the Duffing branch") {
-  const LinearModel model =
-      test::dense_model(Eigen::MatrixXd::Identity(1, 1), Eigen::MatrixXd::Identity(1, 1));
-  auto cubic = make_cubic_spring({0, kGround, 0.1, ""});
-  auto damper = make_dashpot({0, kGround, 0.05, ""});
-  auto load = make_harmonic_force({0, 0.18, 1.0, 0.0, ""});
+  const test::Duffing d;
   HarmonicOptions o;
   o.harmonics = 7;
   o.from_omega = 0.8;
   o.to_omega = 1.6;
   o.step = 0.02;
   o.max_step = 0.05;
-  CHECK(compare_along_branch(model, {cubic.get(), damper.get(), load.get()}, o, 2000, 2e-3) > 0);
+  CHECK(compare_along_branch(d.model, d.elements(), o, 2000, 2e-3) > 0);
 }
 
 TEST_CASE("Arnoldi Hill agrees with dense Hill and shooting along the gap oscillator's branch") {

@@ -63,11 +63,7 @@ TEST_CASE("Hill's method gives the Floquet multipliers of a damped linear oscill
 }
 
 TEST_CASE("shooting agrees with Hill on stable and unstable Duffing points") {
-  const LinearModel model =
-      test::dense_model(Eigen::MatrixXd::Identity(1, 1), Eigen::MatrixXd::Identity(1, 1));
-  auto cubic = make_cubic_spring({0, kGround, 0.1, ""});
-  auto damper = make_dashpot({0, kGround, 0.05, ""});
-  auto load = make_harmonic_force({0, 0.18, 1.0, 0.0, ""});
+  const test::Duffing d;
   HarmonicOptions o;
   o.harmonics = 7;
   o.from_omega = 0.8;
@@ -75,7 +71,7 @@ TEST_CASE("shooting agrees with Hill on stable and unstable Duffing points") {
   o.step = 0.02;
   o.max_step = 0.1;
   o.stability = StabilityMethod::hill;
-  HarmonicSystem sys(model, {cubic.get(), damper.get(), load.get()}, o);
+  HarmonicSystem sys(d.model, d.elements(), o);
   std::vector<Solution> points;
   const auto summary = continuation(sys, o, [&points](const Solution& s) { points.push_back(s); });
   REQUIRE(summary.ok());

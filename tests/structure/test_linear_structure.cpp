@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 
+#include "modal_ratios.hpp"
 #include "rub/elements/damping.hpp"
 #include "rub/elements/gyroscopic.hpp"
 #include "rub/elements/loads.hpp"
@@ -19,6 +20,8 @@
 #include "rub/model/error.hpp"
 
 using namespace rub;
+
+using rub::testing::modal_ratios;
 
 namespace {
 
@@ -135,26 +138,6 @@ LinearModel two_speed4() {
   return LinearModel(base.mass(), base.stiffness(), base.dofs(), s, "m4 two speeds");
 }
 
-// Damping ratios of M a + C v + K q = 0 (first-order form), by undamped frequency.
-std::vector<double> ratios(const Eigen::MatrixXd& m, const Eigen::MatrixXd& c,
-                           const Eigen::MatrixXd& k) {
-  const Index n = m.rows();
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n, 2 * n);
-  a.topRightCorner(n, n).setIdentity();
-  a.bottomLeftCorner(n, n) = -m.inverse() * k;
-  a.bottomRightCorner(n, n) = -m.inverse() * c;
-  Eigen::EigenSolver<Eigen::MatrixXd> eig(a);
-  std::vector<std::pair<double, double>> modes;
-  for (Index i = 0; i < 2 * n; ++i) {
-    const auto s = eig.eigenvalues()[i];
-    if (s.imag() > 0) modes.push_back({std::abs(s), -s.real() / std::abs(s)});
-  }
-  std::sort(modes.begin(), modes.end());
-  std::vector<double> out;
-  for (const auto& p : modes) out.push_back(p.second);
-  return out;
-}
-
 }  // namespace
 
 TEST_CASE("linear structure: speed dependence is declared, and checked against the matrices") {
@@ -210,12 +193,12 @@ TEST_CASE("damping from K(W): a modal ratio holds at the top speed of a two-spee
   for (double omega : {0.0, 0.5 * top, top}) {
     CAPTURE(omega);
     const Eigen::MatrixXd k(current.stiffness(omega));
-    const std::vector<double> z = ratios(m, Eigen::MatrixXd(current.damping(omega)), k);
+    const std::vector<double> z = modal_ratios(m, Eigen::MatrixXd(current.damping(omega)), k);
     REQUIRE(z.size() == 4);
     for (double zi : z) CHECK(zi == doctest::Approx(zeta).epsilon(1e-9));
     // Rayleigh beta K(W): each mode's ratio is beta w_i(W) / 2 at that speed.
     Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(k, m);
-    const std::vector<double> zr = ratios(m, Eigen::MatrixXd(rayleigh.damping(omega)), k);
+    const std::vector<double> zr = modal_ratios(m, Eigen::MatrixXd(rayleigh.damping(omega)), k);
     for (Index i = 0; i < 4; ++i)
       CHECK(zr[static_cast<size_t>(i)] ==
             doctest::Approx(0.5 * beta * std::sqrt(eig.eigenvalues()[i])).epsilon(1e-9));
@@ -223,9 +206,9 @@ TEST_CASE("damping from K(W): a modal ratio holds at the top speed of a two-spee
   // From K0 the ratios at the top speed are those at rest over the frequency ratio
   // (K1 = 4 K0: frequencies doubled, ratios halved).
   const std::vector<double> z =
-      ratios(m, Eigen::MatrixXd(rest.damping(top)), Eigen::MatrixXd(rest.stiffness(top)));
+      modal_ratios(m, Eigen::MatrixXd(rest.damping(top)), Eigen::MatrixXd(rest.stiffness(top)));
   for (double zi : z) CHECK(zi == doctest::Approx(0.5 * zeta).epsilon(1e-9));
   MESSAGE("modal ratio 0.02 at " << top << " rad/s: from K0 " << z[0] << ", from K(W) "
-                                 << ratios(m, Eigen::MatrixXd(current.damping(top)),
+                                 << modal_ratios(m, Eigen::MatrixXd(current.damping(top)),
                                            Eigen::MatrixXd(current.stiffness(top)))[0]);
 }

@@ -1,5 +1,7 @@
 #include "suite.hpp"
 
+#include <cstdio>
+
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -109,6 +111,12 @@ bool plot(const std::vector<std::string>& args) {
   const int rc = std::system(cmd.c_str());
   if (rc != 0) std::cerr << "validation: plotting failed (" << cmd << ")\n";
   return rc == 0;
+}
+
+std::string num(double x) {
+  char s[40];
+  std::snprintf(s, sizeof(s), "%.17g", x);
+  return s;
 }
 
 void write_table(const std::filesystem::path& csv, const std::vector<std::string>& header,

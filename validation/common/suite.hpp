@@ -43,6 +43,9 @@ std::vector<double> json_numbers(const std::filesystem::path& json, const std::s
 // and prints why when /usr/bin/python3 or matplotlib is missing).
 bool plot(const std::vector<std::string>& args);
 
+// x as text that reads back to the same double ("%.17g"): --set values, folder names.
+std::string num(double x);
+
 // Writes a CSV of named columns (for TM points drawn on top of an HB curve).
 void write_table(const std::filesystem::path& csv, const std::vector<std::string>& header,
                  const std::vector<std::vector<double>>& rows);

@@ -52,12 +52,6 @@ constexpr int kPerPeriod = 256;            // dt_max and output interval: T / 25
 
 const fs::path kCase = case_path("duffing", "duffing.toml");
 
-std::string num(double x) {
-  char b[40];
-  std::snprintf(b, sizeof(b), "%.17g", x);
-  return b;
-}
-
 struct Hb {
   fs::path dir;
   Table frf;

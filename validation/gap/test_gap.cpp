@@ -69,12 +69,6 @@ constexpr double kPeriodTolerance = 1e-4;  // free period and peak vs closed for
 constexpr double kForcedTolerance = 1e-3;  // TM vs HB, h1 and max, relative
 constexpr int kPerPeriod = 512;            // forced runs: dt_max and output rows at T / 512
 
-std::string num(double x) {
-  char b[40];
-  std::snprintf(b, sizeof(b), "%.17g", x);
-  return b;
-}
-
 struct FreeResult {
   double amplitude, period, reference, peak, peak_reference;
 };

@@ -44,12 +44,6 @@ namespace {
 constexpr double kMass = 10.0, kDamping = 300.0, kStiffness = 1e6, kMe = 5e-4;
 constexpr double kClearance = 1e-4, kRing = 2e6, kMu = 0.05;
 
-std::string num(double x) {
-  char s[40];
-  std::snprintf(s, sizeof(s), "%.17g", x);
-  return s;
-}
-
 fs::path case_file() { return case_path("jeffcott", "jeffcott_rub.toml"); }
 fs::path out_dir(const std::string& name) { return output_root() / "jeffcott" / name; }
 

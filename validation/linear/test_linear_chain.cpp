@@ -60,12 +60,6 @@ Eigen::VectorXcd receptance(double w) {
   return D.partialPivLu().solve(F);
 }
 
-std::string num(double x) {
-  char b[40];
-  std::snprintf(b, sizeof(b), "%.17g", x);
-  return b;
-}
-
 const fs::path kCase = case_path("linear", "chain3.toml");
 
 // Runs the rubhb continuation once per process; returns its output folder.

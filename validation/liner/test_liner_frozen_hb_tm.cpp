@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "fourier.hpp"
+#include "harmonic_gap.hpp"
 #include "suite.hpp"
 
 using namespace rub::validation;
@@ -64,18 +65,15 @@ TEST_CASE("a worn liner frozen into rubhb: the HB steady state = the transient o
   for (int k = 0; k <= kHarmonics; ++k) rows.push_back({double(k)});
   std::vector<std::string> header = {"k"};
   for (const std::string& ch : kChannels) {
-    const auto c = whole_period_harmonics(h["t"], h[ch], kOmega, kDftPeriods, kHarmonics);
-    const double peak = frf[ch + ":max"][0];
-    REQUIRE(peak > 0.0);
-    double worst = 0.0, virgin_gap = 0.0;
-    int at = 0;
+    const HarmonicGap g = harmonic_gap(h, frf, ch, kOmega, kDftPeriods, kHarmonics);
+    REQUIRE(g.peak > 0.0);
+    const double peak = g.peak, worst = g.worst;
+    const int at = g.at;
+    double virgin_gap = 0.0;  // rubtm against rubhb on the virgin liner, of the same peak
     for (int k = 0; k <= kHarmonics; ++k) {
-      const double tm_k = k == 0 ? c[0].real() : std::abs(c[size_t(k)]);
-      const double hb_k = frf[ch + ":h" + std::to_string(k)][0];
-      const double e = std::abs(tm_k - hb_k) / peak;
-      if (e > worst) worst = e, at = k;
+      const double tm_k = g.tm[size_t(k)];
       virgin_gap = std::max(virgin_gap, std::abs(tm_k - free[ch + ":h" + std::to_string(k)][0]) / peak);
-      rows[size_t(k)].push_back(std::abs(hb_k));
+      rows[size_t(k)].push_back(std::abs(g.hb[size_t(k)]));
       rows[size_t(k)].push_back(std::abs(tm_k));
     }
     header.push_back(ch + ":hb");

@@ -45,12 +45,6 @@ namespace {
 constexpr double kOmega = 2.0, kSpot = 0.1;
 constexpr int kBlades = 12;
 
-std::string num(double x) {
-  char s[40];
-  std::snprintf(s, sizeof(s), "%.17g", x);
-  return s;
-}
-
 double knock_time(int k) { return (kSpot + 2.0 * std::numbers::pi * k / kBlades) / kOmega; }
 
 struct Peak {

@@ -144,12 +144,6 @@ double first_contact(const Table& h, const std::string& contact) {
   return -1.0;
 }
 
-std::string number(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.17g", x);
-  return buf;
-}
-
 std::vector<std::string> sets(const std::vector<std::string>& key_values) {
   std::vector<std::string> out;
   for (const auto& kv : key_values) out.insert(out.end(), {"--set", kv});

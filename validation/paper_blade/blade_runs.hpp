@@ -64,7 +64,6 @@ std::filesystem::path rubtm(const std::string& case_name, const std::string& nam
                             const std::vector<std::string>& args);
 // "key=value" as two arguments --set key=value, one per entry.
 std::vector<std::string> sets(const std::vector<std::string>& key_values);
-std::string number(double x);
 
 // One line of the suite's comparison table (printed, and appended to
 // output_root()/claims.csv for the README's Gallery): the paper's statement,

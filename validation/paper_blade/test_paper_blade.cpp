@@ -34,14 +34,14 @@ constexpr double kSpot = 0.0, kSpotHalf = 0.05;  // the high spot: angle 0, widt
 const std::string kCase = "paper_blade_a.toml";
 
 std::vector<std::string> sweep(double to = kTo, double duration = kDuration) {
-  return sets({"speed.from_omega=" + number(kFrom), "speed.to_omega=" + number(to),
-               "speed.rate=" + number(kRate), "timedomain.duration=" + number(duration),
+  return sets({"speed.from_omega=" + num(kFrom), "speed.to_omega=" + num(to),
+               "speed.rate=" + num(kRate), "timedomain.duration=" + num(duration),
                "timedomain.tolerance=1e-3"});
 }
 
 std::vector<std::string> density(double rho) {
-  return sets({"element.1.liner.density=" + number(rho), "element.2.liner.density=" + number(rho),
-               "element.3.liner.density=" + number(rho)});
+  return sets({"element.1.liner.density=" + num(rho), "element.2.liner.density=" + num(rho),
+               "element.3.liner.density=" + num(rho)});
 }
 
 std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
@@ -80,7 +80,7 @@ TEST_CASE("isolated snubs at LE, MC and TE (Fig 17)") {
                                    {"TE", "element.2", "element.1", "te.x"}};
   auto run = [&](const Snub& s, double rho, const std::string& name) {
     std::vector<std::string> a = {"--unset", s.keep_unset1, "--unset", s.keep_unset2};
-    a = a + sweep() + sets({"element.1.liner.density=" + number(rho), ch});
+    a = a + sweep() + sets({"element.1.liner.density=" + num(rho), ch});
     if (s.name != "MC") a = a + sets({"element.1.profile=" + hs});
     return read_table(rubtm(kCase, name, a) / "history.csv");
   };
@@ -140,7 +140,7 @@ TEST_CASE("all three snubs, high spot at MC: density to the onset of instability
   std::vector<Peak> peaks;
   std::vector<double> finals;
   for (double rho : stable) {
-    const Table h = read_table(rubtm(kCase, "density_" + number(rho), sweep() + density(rho)) / "history.csv");
+    const Table h = read_table(rubtm(kCase, "density_" + num(rho), sweep() + density(rho)) / "history.csv");
     const Revolutions r = revolutions(h, "c50.y");
     peaks.push_back(peak(r));
     finals.push_back(r.amp.back());
@@ -158,7 +158,7 @@ TEST_CASE("all three snubs, high spot at MC: density to the onset of instability
   CHECK(rising);
 
   // Below: the response collapses above resonance and all contact stops for a while.
-  const fs::path below = output_root() / ("density_" + number(stable.back()));
+  const fs::path below = output_root() / ("density_" + num(stable.back()));
   const Table hb = read_table(below / "history.csv");
   const Revolutions rb = revolutions(hb, "c50.y");
   const Peak pb = peak(rb);
@@ -188,7 +188,7 @@ TEST_CASE("all three snubs, high spot at MC: density to the onset of instability
   CHECK(gap > 0.9 * revolution);  // no contact anywhere between two passes of the spot
 
   // Above: growth with time, the log of the envelope linear in t.
-  const fs::path above = rubtm(kCase, "density_" + number(unstable),
+  const fs::path above = rubtm(kCase, "density_" + num(unstable),
                                sweep(625.0, 1.75) + density(unstable) + sets({"output.wear_interval=0.02"}));
   const Table ha = read_table(above / "history.csv");
   const Revolutions ra = revolutions(ha, "c50.y");
@@ -260,9 +260,9 @@ TEST_CASE("all three snubs, high spot at MC: density to the onset of instability
 
 TEST_CASE("the wear map (Fig 20): lobes = response / rotation frequency, phase advancing, TE more ragged; hold and decelerate") {
   // The unstable run of the density case (rho 10000), its wear snapshots every 0.02 s.
-  const fs::path dir = output_root() / ("density_" + number(10000.0));
+  const fs::path dir = output_root() / ("density_" + num(10000.0));
   if (!fs::exists(dir / "wear.csv")) {
-    rubtm(kCase, "density_" + number(10000.0), sweep(625.0, 1.75) + density(10000.0) + sets({"output.wear_interval=0.02"}));
+    rubtm(kCase, "density_" + num(10000.0), sweep(625.0, 1.75) + density(10000.0) + sets({"output.wear_interval=0.02"}));
   }
   const Table h = read_table(dir / "history.csv");
   const Revolutions r = revolutions(h, "c50.y");
@@ -346,8 +346,8 @@ TEST_CASE("the wear map (Fig 20): lobes = response / rotation frequency, phase a
   // Growth only while the speed rises: the same run held at its speed 0.2 s before
   // the peak (hold), or brought back down (decelerate), from a speed table.
   // From the onset of the growth: the envelope passes 1.5 x the stable (6000) peak.
-  const fs::path ref = output_root() / ("density_" + number(6000.0));
-  if (!fs::exists(ref / "history.csv")) rubtm(kCase, "density_" + number(6000.0), sweep() + density(6000.0));
+  const fs::path ref = output_root() / ("density_" + num(6000.0));
+  if (!fs::exists(ref / "history.csv")) rubtm(kCase, "density_" + num(6000.0), sweep() + density(6000.0));
   const double stable_peak = peak(revolutions(read_table(ref / "history.csv"), "c50.y")).amp;
   double t_hold = p.t;
   for (size_t i = 0; i < r.size(); ++i)
@@ -359,8 +359,8 @@ TEST_CASE("the wear map (Fig 20): lobes = response / rotation frequency, phase a
   auto table = [&](const std::string& name, double w_end) {
     const fs::path csv = output_root() / (name + ".csv");
     std::ofstream out(csv);
-    out << "t,omega\n0," << number(kFrom) << "\n" << number(t_hold) << "," << number(w_hold) << "\n"
-        << number(t_hold + 0.6) << "," << number(w_end) << "\n";
+    out << "t,omega\n0," << num(kFrom) << "\n" << num(t_hold) << "," << num(w_hold) << "\n"
+        << num(t_hold + 0.6) << "," << num(w_end) << "\n";
     out.close();
     return csv;
   };
@@ -370,7 +370,7 @@ TEST_CASE("the wear map (Fig 20): lobes = response / rotation frequency, phase a
     const fs::path csv = table(name, w_end);
     const fs::path d = rubtm(kCase, name,
                              density(10000.0) +
-                                 sets({"timedomain.duration=" + number(t_hold + 0.6), "timedomain.tolerance=1e-3",
+                                 sets({"timedomain.duration=" + num(t_hold + 0.6), "timedomain.tolerance=1e-3",
                                        "speed.schedule=\"table\"", "speed.file=\"" + csv.string() + "\""}) +
                                  std::vector<std::string>{"--unset", "speed.law", "--unset", "speed.rate", "--unset",
                                                           "speed.reference_mode", "--unset", "speed.reference_order",

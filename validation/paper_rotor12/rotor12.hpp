@@ -24,12 +24,6 @@ inline std::filesystem::path paper_case(const std::string& name) {
   return source_dir() / "data" / "paper" / name;
 }
 
-inline std::string num(double x) {
-  char s[40];
-  std::snprintf(s, sizeof(s), "%.17g", x);
-  return s;
-}
-
 // Blade 1's mid-chord tip displacement, component c = "x" (radial), "y" (tangential),
 // "z" (axial): the mean of its two tip nodes.
 inline std::vector<double> tip(const Table& h, const std::string& c) {

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "fourier.hpp"
+#include "harmonic_gap.hpp"
 #include "suite.hpp"
 
 using namespace rub::validation;
@@ -34,12 +35,6 @@ const std::vector<std::string> kChannels = {"188.x", "188.y", "188.z", "267.x", 
 const std::vector<std::string> kForces = {"element.1:blade1.n188.force", "element.1:blade1.n200.force",
                                           "element.2:blade1.n267.force"};
 
-std::string number(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.17g", x);
-  return buf;
-}
-
 fs::path case_file() { return source_dir() / "data" / "paper" / "paper_rotor37.toml"; }
 
 // rubtm from rest, rows T / 512 apart (whole periods for the DFT); run once per suite.
@@ -48,8 +43,8 @@ fs::path transient() {
   if (!fs::exists(out / "summary.json")) {
     const double T = 2 * std::numbers::pi / kOmega;
     REQUIRE(run_rubtm({case_file().string(), "-o", out.string(), "--set",
-                       "output.interval=" + number(T / kRows), "--set",
-                       "timedomain.duration=" + number(kRevolutions * T)}) == 0);
+                       "output.interval=" + num(T / kRows), "--set",
+                       "timedomain.duration=" + num(kRevolutions * T)}) == 0);
   }
   return out;
 }
@@ -141,16 +136,10 @@ TEST_CASE("rotor 37 benchmark: rubhb at 1344 rad/s = rubtm's settled revolutions
   const Table h = read_table(tm / "history.csv");
   double worst_all = 0.0;
   for (const std::string& ch : kChannels) {
-    const auto c = whole_period_harmonics(h["t"], h[ch], kOmega, kLast, kHarmonics);
-    const double peak = frf[ch + ":max"][0];
-    REQUIRE(peak > 0.0);
-    double worst = 0.0;
-    int at = 0;
-    for (int k = 0; k <= kHarmonics; ++k) {
-      const double tm_k = k == 0 ? c[0].real() : std::abs(c[size_t(k)]);
-      const double e = std::abs(tm_k - frf[ch + ":h" + std::to_string(k)][0]) / peak;
-      if (e > worst) worst = e, at = k;
-    }
+    const HarmonicGap g = harmonic_gap(h, frf, ch, kOmega, kLast, kHarmonics);
+    REQUIRE(g.peak > 0.0);
+    const double peak = g.peak, worst = g.worst;
+    const int at = g.at;
     worst_all = std::max(worst_all, worst);
     std::cout << "paper_rotor37: " << ch << " HB peak " << peak << " m; worst harmonic gap rubtm (last " << kLast
               << " of 50 revolutions) vs rubhb " << worst << " of the peak at h" << at << "\n";

@@ -84,6 +84,47 @@ TipContactParams tip_params(int blades, int nodes, bool all_in_contact) {
   return p;
 }
 
+// The costs of one stage element (an annular_snub is a tip_contact): contacts at
+// theta = 0, and ns per evaluate() with dense Jacobians, force only, and sparse
+// Jacobians. Small angle changes keep the same contacts while defeating any caching.
+struct StageTimes {
+  int contacts = 0;
+  double jac = 0.0, force = 0.0, sparse = 0.0;
+  bool finite = true;
+};
+
+StageTimes time_stage(const TipContact& e, int blades) {
+  StageTimes out;
+  const Index n = static_cast<Index>(e.dofs().size());
+  Eigen::VectorXd q = Eigen::VectorXd::Constant(n, 1e-6), v = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd f(n);
+  Eigen::MatrixXd jq(n, n), jv(n, n);
+  Eigen::Ref<Eigen::MatrixXd> rq(jq), rv(jv);
+  Step s;
+  s.to = {0.0, 0.0, 300.0, 0.0};
+  std::vector<unsigned char> in(static_cast<size_t>(e.contact_points()));
+  e.contact_states(s, q, v, nullptr, in);
+  for (unsigned char c : in) out.contacts += c;
+  const double jiggle = 1e-3 * 2 * kPi / blades;
+  out.jac = ns_per_call([&](long i) {
+    s.to.theta = jiggle * static_cast<double>(i % 7);
+    e.evaluate(s, q, v, nullptr, f, &rq, &rv, nullptr);
+  });
+  out.force = ns_per_call([&](long i) {
+    s.to.theta = jiggle * static_cast<double>(i % 7);
+    e.evaluate(s, q, v, nullptr, f, nullptr, nullptr, nullptr);
+  });
+  std::vector<Triplet> tq, tv;
+  tq.reserve(static_cast<size_t>(e.max_jacobian_entries()));
+  tv.reserve(static_cast<size_t>(e.max_jacobian_entries()));
+  out.sparse = ns_per_call([&](long i) {
+    s.to.theta = jiggle * static_cast<double>(i % 7);
+    e.evaluate_sparse(s, q, v, nullptr, f, &tq, &tv, nullptr);
+  });
+  out.finite = f.allFinite() && jq.allFinite();
+  return out;
+}
+
 int bench_tip_contact() {
   std::printf("\ntip_contact evaluate(), 3 points per blade: ns per call\n");
   std::printf("%7s %6s %9s %12s %12s %12s\n", "blades", "ring", "points in", "jac", "force",
@@ -91,37 +132,10 @@ int bench_tip_contact() {
   for (int blades : {12, 120})
     for (int nodes : {24, 240})
       for (bool many : {false, true}) {
-        const TipContact e(tip_params(blades, nodes, many));
-        const Index n = static_cast<Index>(e.dofs().size());
-        Eigen::VectorXd q = Eigen::VectorXd::Constant(n, 1e-6), v = Eigen::VectorXd::Zero(n);
-        Eigen::VectorXd f(n);
-        Eigen::MatrixXd jq(n, n), jv(n, n);
-        Eigen::Ref<Eigen::MatrixXd> rq(jq), rv(jv);
-        Step s;
-        s.to = {0.0, 0.0, 300.0, 0.0};
-        std::vector<unsigned char> in(static_cast<size_t>(e.contact_points()));
-        e.contact_states(s, q, v, nullptr, in);
-        int contacts = 0;
-        for (unsigned char c : in) contacts += c;
-        const double jiggle = 1e-3 * 2 * kPi / blades;
-        const double t_jac = ns_per_call([&](long i) {
-          s.to.theta = jiggle * static_cast<double>(i % 7);
-          e.evaluate(s, q, v, nullptr, f, &rq, &rv, nullptr);
-        });
-        const double t_force = ns_per_call([&](long i) {
-          s.to.theta = jiggle * static_cast<double>(i % 7);
-          e.evaluate(s, q, v, nullptr, f, nullptr, nullptr, nullptr);
-        });
-        std::vector<Triplet> tq, tv;
-        tq.reserve(static_cast<size_t>(e.max_jacobian_entries()));
-        tv.reserve(static_cast<size_t>(e.max_jacobian_entries()));
-        const double t_sparse = ns_per_call([&](long i) {
-          s.to.theta = jiggle * static_cast<double>(i % 7);
-          e.evaluate_sparse(s, q, v, nullptr, f, &tq, &tv, nullptr);
-        });
-        std::printf("%7d %6d %9d %12.0f %12.0f %12.0f\n", blades, nodes, contacts, t_jac, t_force,
-                    t_sparse);
-        if (!f.allFinite() || !jq.allFinite()) return 1;
+        const StageTimes t = time_stage(TipContact(tip_params(blades, nodes, many)), blades);
+        std::printf("%7d %6d %9d %12.0f %12.0f %12.0f\n", blades, nodes, t.contacts, t.jac, t.force,
+                    t.sparse);
+        if (!t.finite) return 1;
       }
   return 0;
 }
@@ -139,49 +153,28 @@ int main() {
         AnnularSnubParams rp = params(blades, nodes, many);
         rp.ring_x.clear(), rp.ring_y.clear(), rp.ring_angles.clear();
         const AnnularSnub rigid(rp);
+        // The segment is centred on blade 1.
+        const StageTimes t = time_stage(e, blades);
         const Index n = static_cast<Index>(e.dofs().size());
-        Eigen::VectorXd q = Eigen::VectorXd::Constant(n, 1e-6), v = Eigen::VectorXd::Zero(n);
-        Eigen::VectorXd f(n);
         Eigen::MatrixXd jq(n, n), jv(n, n);
         Eigen::Ref<Eigen::MatrixXd> rq(jq), rv(jv);
-        Eigen::VectorXd q2 = q.head(2), v2 = v.head(2), f2(2);
-        Eigen::MatrixXd jq2(2, 2), jv2(2, 2);
-        Eigen::Ref<Eigen::MatrixXd> rq2(jq2), rv2(jv2);
-        Step s;
-        s.to = {0.0, 0.0, 300.0, 0.0};
-        // Count the contacts at theta = 0 (the segment is centred on blade 1).
-        std::vector<unsigned char> in(static_cast<size_t>(e.contact_points()));
-        e.contact_states(s, q, v, nullptr, in);
-        int contacts = 0;
-        for (unsigned char c : in) contacts += c;
-        // Small angle changes keep the same contacts while defeating any caching.
-        const double jiggle = 1e-3 * 2 * kPi / blades;
-        const double t_jac = ns_per_call([&](long i) {
-          s.to.theta = jiggle * static_cast<double>(i % 7);
-          e.evaluate(s, q, v, nullptr, f, &rq, &rv, nullptr);
-        });
-        const double t_force = ns_per_call([&](long i) {
-          s.to.theta = jiggle * static_cast<double>(i % 7);
-          e.evaluate(s, q, v, nullptr, f, nullptr, nullptr, nullptr);
-        });
         const double t_zero = ns_per_call([&](long) {
           rq.setZero();
           rv.setZero();
         });
-        std::vector<Triplet> tq, tv;
-        tq.reserve(static_cast<size_t>(e.max_jacobian_entries()));
-        tv.reserve(static_cast<size_t>(e.max_jacobian_entries()));
-        const double t_sparse = ns_per_call([&](long i) {
-          s.to.theta = jiggle * static_cast<double>(i % 7);
-          e.evaluate_sparse(s, q, v, nullptr, f, &tq, &tv, nullptr);
-        });
+        Eigen::VectorXd q2 = Eigen::VectorXd::Constant(2, 1e-6), v2 = Eigen::VectorXd::Zero(2), f2(2);
+        Eigen::MatrixXd jq2(2, 2), jv2(2, 2);
+        Eigen::Ref<Eigen::MatrixXd> rq2(jq2), rv2(jv2);
+        Step s;
+        s.to = {0.0, 0.0, 300.0, 0.0};
+        const double jiggle = 1e-3 * 2 * kPi / blades;
         const double t_rigid = ns_per_call([&](long i) {
           s.to.theta = jiggle * static_cast<double>(i % 7);
           rigid.evaluate(s, q2, v2, nullptr, f2, &rq2, &rv2, nullptr);
         });
-        std::printf("%7d %6d %9d %12.0f %12.0f %12.0f %12.0f %12.0f\n", blades, nodes, contacts,
-                    t_jac, t_force, t_zero, t_sparse, t_rigid);
-        if (!f.allFinite() || !jq.allFinite()) return 1;
+        std::printf("%7d %6d %9d %12.0f %12.0f %12.0f %12.0f %12.0f\n", blades, nodes, t.contacts,
+                    t.jac, t.force, t_zero, t.sparse, t_rigid);
+        if (!t.finite || !f2.allFinite()) return 1;
       }
   return bench_tip_contact();
 }

@@ -17,6 +17,7 @@
 #include <Eigen/SparseCore>
 #include <chrono>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "rub/elements/textbook.hpp"
@@ -100,6 +101,28 @@ void aft_reference(int h, int n) {
               (jac / reps - dense).cwiseAbs().maxCoeff());
 }
 
+// n masses of 1/n kg on springs of n N/m, a cubic spring and a dashpot at the
+// tip (the non-linear DOFs), a load at the middle; the curve over 0.5 .. 1.4 rad/s
+// (superharmonic resonances of the first mode, 1.57 rad/s) at H harmonics.
+void chain_with_tip_spring(int n, int harmonics, std::vector<StabilityMethod> stabilities) {
+  const LinearModel model = chain(n, 1.0 / n, 1.0 * n);
+  auto cubic = make_cubic_spring({n - 1, kGround, 2000.0, ""});
+  auto damper = make_dashpot({n - 1, kGround, 0.05, ""});
+  auto load = make_harmonic_force({n / 2, 0.1, 1.0, 0.0, ""});
+  HarmonicOptions o;
+  o.harmonics = harmonics;
+  o.from_omega = 0.5;
+  o.to_omega = 1.4;
+  for (StabilityMethod stability : stabilities) {
+    o.stability = stability;
+    const auto s = run_harmonic(model, {cubic.get(), damper.get(), load.get()}, o, {});
+    const std::string name = std::to_string(n) + "-DOF chain + tip cubic spring, H = " +
+                             std::to_string(harmonics) +
+                             (stability == StabilityMethod::hill ? ", Hill" : "");
+    report(name.c_str(), o, s);
+  }
+}
+
 }  // namespace
 
 int main() {
@@ -163,41 +186,10 @@ int main() {
                 "max | |mu|max difference | = %.2e at omega = %.4f; shooting %.3f s (%.1f ms/point)\n",
                 points.size(), disagree, worst, worst_w, shoot_s, 1e3 * shoot_s / points.size());
   }
-  {
-    // 400 masses of 1/400 kg, springs 400 N/m: modes near 1.57, 4.71 rad/s, ...
-    const int n = 400;
-    const LinearModel model = chain(n, 1.0 / n, 1.0 * n);
-    auto cubic = make_cubic_spring({n - 1, kGround, 2000.0, ""});
-    auto damper = make_dashpot({n - 1, kGround, 0.05, ""});
-    auto load = make_harmonic_force({n / 2, 0.1, 1.0, 0.0, ""});
-    HarmonicOptions o;
-    o.harmonics = 7;
-    o.from_omega = 0.5;
-    o.to_omega = 1.4;  // superharmonic resonances of the first mode (1.57 rad/s)
-    o.stability = StabilityMethod::none;
-    const auto s = run_harmonic(model, {cubic.get(), damper.get(), load.get()}, o, {});
-    report("400-DOF chain + tip cubic spring", o, s);
-  }
-  {
-    // Issue 13 item 4: 1,000 DOFs at H = 5 with two non-linear DOFs (a cubic spring and
-    // a dashpot at the tip); goal >= 200 points/s. Masses 1/1000 kg, springs 1000 N/m.
-    const int n = 1000;
-    const LinearModel model = chain(n, 1.0 / n, 1.0 * n);
-    auto cubic = make_cubic_spring({n - 1, kGround, 2000.0, ""});
-    auto damper = make_dashpot({n - 1, kGround, 0.05, ""});
-    auto load = make_harmonic_force({n / 2, 0.1, 1.0, 0.0, ""});
-    HarmonicOptions o;
-    o.harmonics = 5;
-    o.from_omega = 0.5;
-    o.to_omega = 1.4;
-    for (StabilityMethod stability : {StabilityMethod::none, StabilityMethod::hill}) {
-      o.stability = stability;
-      const auto s = run_harmonic(model, {cubic.get(), damper.get(), load.get()}, o, {});
-      report(stability == StabilityMethod::hill ? "1000-DOF chain + tip cubic spring, H = 5, Hill"
-                                                : "1000-DOF chain + tip cubic spring, H = 5",
-             o, s);
-    }
-  }
+  // 400 masses of 1/400 kg, springs 400 N/m: modes near 1.57, 4.71 rad/s, ...
+  chain_with_tip_spring(400, 7, {StabilityMethod::none});
+  // Issue 13 item 4: 1,000 DOFs at H = 5 with two non-linear DOFs; goal >= 200 points/s.
+  chain_with_tip_spring(1000, 5, {StabilityMethod::none, StabilityMethod::hill});
   aft_reference(7, 32);
   aft_reference(21, 512);
   return 0;

@@ -40,12 +40,6 @@ namespace {
 constexpr double kClearance = 1e-4;
 constexpr int kRowsPerPeriod = 64;
 
-std::string num(double x) {
-  char s[40];
-  std::snprintf(s, sizeof(s), "%.17g", x);
-  return s;
-}
-
 fs::path out_dir(const std::string& name) { return output_root() / "seeding" / name; }
 
 struct Pick {

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "fourier.hpp"
+#include "harmonic_gap.hpp"
 #include "suite.hpp"
 
 using namespace rub::validation;
@@ -58,15 +59,10 @@ TEST_CASE("six reduced blades against an oval casing: rubhb harmonics = rubtm st
   if (RUB_LONG)
     hb_args.insert(hb_args.end(), {"--set", "harmonic.harmonics=50", "--set", "harmonic.samples=1024"});
   REQUIRE(run_rubhb(hb_args) == 0);
-  const auto number = [](double x) {
-    char buf[32];
-    std::snprintf(buf, sizeof(buf), "%.17g", x);
-    return std::string(buf);
-  };
   std::vector<std::string> tm_args = {case_file.string(), "-o", tm.string(), "--set",
-                                      "timedomain.duration=" + number(kPeriods * T)};
+                                      "timedomain.duration=" + num(kPeriods * T)};
   if (RUB_LONG)
-    tm_args.insert(tm_args.end(), {"--set", "timedomain.dt_max=" + number(T / 4096), "--set",
+    tm_args.insert(tm_args.end(), {"--set", "timedomain.dt_max=" + num(T / 4096), "--set",
                                    "timedomain.tolerance=1e-8"});
   REQUIRE(run_rubtm(tm_args) == 0);
   const Table frf = read_table(hb / "frf.csv");
@@ -78,18 +74,13 @@ TEST_CASE("six reduced blades against an oval casing: rubhb harmonics = rubtm st
   for (int k = 0; k <= kHarmonics; ++k) rows.push_back({double(k)});
   std::vector<std::string> header = {"k"};
   for (const std::string& ch : kChannels) {
-    const auto c = whole_period_harmonics(h["t"], h[ch], w, kDftPeriods, kHarmonics);
-    const double peak = frf[ch + ":max"][0];
-    REQUIRE(peak > 0.0);
-    double worst = 0.0;
-    int at = 0;
+    const HarmonicGap g = harmonic_gap(h, frf, ch, w, kDftPeriods, kHarmonics);
+    REQUIRE(g.peak > 0.0);
+    const double peak = g.peak, worst = g.worst;
+    const int at = g.at;
     for (int k = 0; k <= kHarmonics; ++k) {
-      const double tm_k = k == 0 ? c[0].real() : std::abs(c[size_t(k)]);
-      const double hb_k = frf[ch + ":h" + std::to_string(k)][0];
-      const double e = std::abs(tm_k - hb_k) / peak;
-      if (e > worst) worst = e, at = k;
-      rows[size_t(k)].push_back(std::abs(hb_k));
-      rows[size_t(k)].push_back(std::abs(tm_k));
+      rows[size_t(k)].push_back(std::abs(g.hb[size_t(k)]));
+      rows[size_t(k)].push_back(std::abs(g.tm[size_t(k)]));
     }
     header.push_back(ch + ":hb");
     header.push_back(ch + ":tm");
