@@ -38,13 +38,20 @@ const std::vector<std::string> kForces = {"element.1:blade1.n188.force", "elemen
 fs::path case_file() { return source_dir() / "data" / "paper" / "paper_rotor37.toml"; }
 
 // rubtm from rest, rows T / 512 apart (whole periods for the DFT); run once per suite.
+// The transient runs without numerical damping (rho_inf = 1) and with dt_max = 2e-6 s: the
+// case's generalized-alpha at rho_inf 0.8 and dt_max 2e-5 damps and detunes the h12 response
+// (12 x rotation = 2567 Hz, next to mode 6, 0.5 % modal damping), so rubtm's h12 came out
+// 13 % below rubhb's (5.8 % of the peak). Measured, worst harmonic gap over the 8 channels:
+// case settings 5.8e-2 (49,895 steps); rho_inf 1 1.4e-2 (80,193); rho_inf 1, dt_max 2e-6
+// 3.8e-3 (117,202); HB truncation is not it (H = 40 moves h12 by 0.1 %).
 fs::path transient() {
   const fs::path out = output_root() / "tm";
   if (!fs::exists(out / "summary.json")) {
     const double T = 2 * std::numbers::pi / kOmega;
     REQUIRE(run_rubtm({case_file().string(), "-o", out.string(), "--set",
                        "output.interval=" + num(T / kRows), "--set",
-                       "timedomain.duration=" + num(kRevolutions * T)}) == 0);
+                       "timedomain.duration=" + num(kRevolutions * T), "--set", "timedomain.rho_inf=1.0", "--set",
+                       "timedomain.dt_max=2.0e-6"}) == 0);
   }
   return out;
 }
@@ -143,7 +150,7 @@ TEST_CASE("rotor 37 benchmark: rubhb at 1344 rad/s = rubtm's settled revolutions
     worst_all = std::max(worst_all, worst);
     std::cout << "paper_rotor37: " << ch << " HB peak " << peak << " m; worst harmonic gap rubtm (last " << kLast
               << " of 50 revolutions) vs rubhb " << worst << " of the peak at h" << at << "\n";
-    CHECK(worst <= 8e-2);  // measured 0.6 .. 5.8 %, worst at h12 (see the README)
+    CHECK(worst <= 1e-2);  // measured 0.09 .. 0.38 %, worst at h12 (see transient())
   }
   std::cout << "paper_rotor37: worst over the channels " << worst_all << " of the peak\n";
   // Continuation 1334 -> 1354 rad/s (the transient's point drawn on top).
