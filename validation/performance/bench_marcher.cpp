@@ -42,6 +42,7 @@
 #include "rub/model/modal.hpp"
 #include "rub/model/model_files.hpp"
 #include "rub/timedomain/marcher.hpp"
+#include "bench_marcher_blades_model.hpp"
 
 using namespace rub;
 using std::numbers::pi;
@@ -68,68 +69,7 @@ struct Run {
   double cpu_s = 0.0;          // processor time of the run (the machine may be shared)
 };
 
-// Casing ring node i (1-based): "c01" .. "c24" on the paper model, "c001" .. on the fine ring.
-std::string ring_node(int i, int nodes) {
-  char name[16];
-  std::snprintf(name, sizeof name, nodes < 100 ? "c%02d" : "c%03d", i);
-  return name;
-}
-
-// The fine-ring variant: the paper model's rotor (its leading DOFs, which M and
-// K do not couple to the casing) and a ring of `nodes` nodes (x, y) of the paper
-// ring's radius and total mass, evenly spaced, each on radial and tangential
-// springs to ground with chord springs (the ring's EA / chord) to its neighbours.
-LinearModel fine_ring_model(const LinearModel& paper, int nodes) {
-  Index n_rotor = 0;
-  while (n_rotor < paper.size() && paper.dofs()[n_rotor].partition == Partition::rotor) ++n_rotor;
-  double ring_mass = 0.0;
-  for (Index i = n_rotor; i < paper.size(); ++i) {
-    if (paper.dofs()[i].partition != Partition::casing) {
-      std::fprintf(stderr, "bench_marcher: the paper model's rotor DOFs do not come first\n");
-      std::exit(2);
-    }
-    if (paper.dofs()[i].component == "x") ring_mass += paper.mass().coeff(i, i);
-  }
-  constexpr double kRadius = 0.35, kEA = 2.1e11 * 0.012 * 0.05;  // m, N (the paper ring's)
-  constexpr double kRadialTotal = 4.8e8, kTangentialTotal = 1.2e8;  // N/m, summed over the nodes
-  const Index n = n_rotor + 2 * nodes;
-  std::vector<Triplet> m, k;
-  for (const SparseMatrix* a : {&paper.mass(), &paper.stiffness()})
-    for (Index c = 0; c < a->outerSize(); ++c)
-      for (SparseMatrix::InnerIterator it(*a, c); it; ++it)
-        if (it.row() < n_rotor && it.col() < n_rotor)
-          (a == &paper.mass() ? m : k).emplace_back(it.row(), it.col(), it.value());
-  std::vector<DofInfo> dofs(paper.dofs().all().begin(), paper.dofs().all().begin() + n_rotor);
-  const double chord = 2.0 * kRadius * std::sin(pi / nodes);
-  auto add2 = [&k](Index a, Index b, const Eigen::Matrix2d& x) {
-    for (int r = 0; r < 2; ++r)
-      for (int c = 0; c < 2; ++c) k.emplace_back(a + r, b + c, x(r, c));
-  };
-  for (int i = 0; i < nodes; ++i) {
-    const std::string node = ring_node(i + 1, nodes);
-    dofs.push_back({node, "x", Partition::casing, -1});
-    dofs.push_back({node, "y", Partition::casing, -1});
-    const Index r = n_rotor + 2 * i;
-    m.emplace_back(r, r, ring_mass / nodes);
-    m.emplace_back(r + 1, r + 1, ring_mass / nodes);
-    const double a = 2.0 * pi * i / nodes, a1 = 2.0 * pi * (i + 1) / nodes;
-    const Eigen::Vector2d er(std::cos(a), std::sin(a)), et(-er.y(), er.x());
-    add2(r, r, (kRadialTotal / nodes) * er * er.transpose() +
-                   (kTangentialTotal / nodes) * et * et.transpose());
-    const Eigen::Vector2d e =
-        Eigen::Vector2d(std::cos(a1) - er.x(), std::sin(a1) - er.y()).normalized();
-    const Eigen::Matrix2d kc = (kEA / chord) * e * e.transpose();
-    const Index s = n_rotor + 2 * ((i + 1) % nodes);
-    add2(r, r, kc);
-    add2(s, s, kc);
-    add2(r, s, -kc);
-    add2(s, r, -kc);
-  }
-  SparseMatrix mm(n, n), kk(n, n);
-  mm.setFromTriplets(m.begin(), m.end());
-  kk.setFromTriplets(k.begin(), k.end());
-  return LinearModel(mm, kk, DofMap(dofs), std::nullopt, "paper rotor with a fine casing ring");
-}
+using bench::ring_node;
 
 Run run(const LinearModel& model, const std::vector<const Element*>& elements,
         const SpeedSchedule& schedule, const MarcherOptions& options, double duration,
@@ -324,7 +264,7 @@ int main(int argc, char** argv) {
   report("dense Jacobians", dense);
   bool same_steps = compare_jacobians("paper case, 24-node ring (50 snub DOFs)", condensed, dense);
   // A finer casing ring, over the first part of the ramp.
-  const LinearModel fine = fine_ring_model(model, kFineRingNodes);
+  const LinearModel fine = bench::rotor_with_ring(model, kFineRingNodes);
   const Elements fine_elements = make_elements(fine, kFineRingNodes);
   const double fine_duration = std::min(duration, kFineDuration);
   std::printf("fine ring: %ld DOFs, %d ring nodes (%d snub DOFs), %.2f s simulated\n",
