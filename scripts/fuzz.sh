@@ -5,8 +5,8 @@
 # calculix calculix_deck wear
 # (fuzz/fuzz_NAME.cpp). Builds build-fuzz/ (-DRUB_FUZZ=ON) for that harness,
 # starts from the committed corpus fuzz/corpus/NAME, runs at nice 19 on one core
-# (the machine is shared) and prints libFuzzer's final line and statistics:
-# executions, coverage (cov: edges, ft: features), corpus size, peak memory.
+# (the machine is shared; RUB_FUZZ_NICE=N sets another niceness) and prints
+# libFuzzer's final line and statistics: executions, coverage (cov: edges, ft: features), corpus size, peak memory.
 # A finding (crash, sanitizer report, timeout > 10 s, > 2 GB) is written to
 # build-fuzz/artifacts/NAME-*; replay it with build-fuzz/fuzz/fuzz_NAME FILE.
 # Afterwards `./scripts/fuzz.sh NAME merge` folds the new inputs that add
@@ -34,7 +34,7 @@ if [ "$what" = merge ]; then
 fi
 log=build-fuzz/fuzz_$name.log
 set +e
-nice -n 19 "$harness" "$work" "fuzz/corpus/$name" -max_total_time="$what" -timeout=10 \
+nice -n "${RUB_FUZZ_NICE:-19}" "$harness" "$work" "fuzz/corpus/$name" -max_total_time="$what" -timeout=10 \
      -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="build-fuzz/artifacts/$name-" \
      >"$log" 2>&1
 status=$?
