@@ -74,3 +74,7 @@ set_tests_properties(test_results_h5 PROPERTIES LABELS "unit" TIMEOUT 300 SKIP_R
 rub_add_test(test_hb_periodic SOURCES test_hb_periodic.cpp LIBS rub::cases)
 target_compile_definitions(test_hb_periodic PRIVATE RUB_RUBTM="$<TARGET_FILE:rubtm>" RUB_RUBHB="$<TARGET_FILE:rubhb>")
 add_dependencies(test_hb_periodic rubtm rubhb)
+
+# The blade law's committed history: rubtm's blade_history.csv read back by
+# blade_law.history_file (rubhb starts the Fig 3 law's plasticity there).
+rub_add_test(test_blade_history SOURCES test_blade_history.cpp LIBS rub::cases TIMEOUT 300)

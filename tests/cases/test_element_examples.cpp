@@ -58,6 +58,9 @@ struct Folder {
     std::ofstream(dir / "blade_unloading.csv") << "s_m,P_N\n0.0,0.0\n1.0e-4,1.6e3\n";
     std::ofstream(dir / "liner_cut.csv") << "P_N,delta_m\n50.0,0.0\n450.0,4.0e-5\n";
     std::ofstream(dir / "wipeout.csv") << "depth_m,10.0,100.0\n0.0,0.0,0.0\n1.0e-4,1.0,20.0\n";
+    std::ofstream(dir / "blade_history.csv") << "t,element,point,plastic_set,peak,tip_wear\n"
+                                             << "0.5,1,blade1,1.0e-5,5.0e-5,0\n0.5,1,blade2,0,0,0\n"
+                                             << "0.5,1,blade3,2.0e-5,8.0e-5,0\n";
     std::ofstream wear(dir / "wear.csv");
     wear << "t,element,track,cell,angle,wear\n";
     wear.precision(17);

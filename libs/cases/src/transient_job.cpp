@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <iostream>
 
+#include "blade_history_writer.hpp"
 #include "checkpoint.hpp"
 #include "contacts_writer.hpp"
 #include "history_writer.hpp"
@@ -140,6 +141,7 @@ TransientJobResult run_transient_job(const Case& c, const TransientJobOptions& o
   detail::HistoryWriter history(c, dir / "history.csv");
   detail::ContactsWriter contacts(c, dir / "contacts.csv");
   detail::WearWriter wear(c, dir / "wear.csv");
+  const detail::BladeHistoryWriter blade_history(c, dir / "blade_history.csv");
 
   double wall_before = 0.0;
   if (options.restart) {
@@ -218,6 +220,7 @@ TransientJobResult run_transient_job(const Case& c, const TransientJobOptions& o
     ck.wall = wall_before + seconds_since(t_start);
     if (summary.status == "ok" || summary.status == "interrupted") {
       wear.write(marcher.time(), marcher, false);
+      blade_history.write(marcher.time(), marcher);
       ck.state = marcher.save();
       contacts.checkpoint(dir / "contacts.state", marcher.time());
       write_checkpoint(dir, ck);
@@ -242,6 +245,7 @@ TransientJobResult run_transient_job(const Case& c, const TransientJobOptions& o
                    c.output.fft_start, c.output.fft_end > 0.0 ? c.output.fft_end : c.duration,
                    c.output.fft_window == "hann");
   wear.write(marcher.time(), marcher, true);
+  blade_history.write(marcher.time(), marcher);
   notes.print_new(std::cerr);
   write_summary(c, summary, wall, history.rows_written(), notes, dir, wear.summary_json(marcher));
 

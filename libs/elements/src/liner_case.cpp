@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "element_support.hpp"
+#include "rub/elements/blade_history_file.hpp"
 #include "rub/elements/contact_kernel.hpp"
 #include "rub/model/input_file.hpp"
 #include "table_file.hpp"
@@ -127,10 +128,23 @@ const TableDeclaration& blade_law_declaration() {
                 .unit = "rad/s",
                 .range = decl::positive(),
                 .meaning = "the speed of loading_high/unloading_high; outside [omega_low, "
-                           "omega_high] the nearest pair"}},
+                           "omega_high] the nearest pair"},
+               {.name = "history_file",
+                .kind = KeyKind::path,
+                .fallback = decl::absent("none: a virgin blade"),
+                .constraint = "a rubtm blade_history.csv matching this stage",
+                .meaning = "plastic: the committed state to start from (plastic set, peak, tip "
+                           "wear per point), as rubtm writes it; rubhb marches the plasticity "
+                           "from it"},
+               {.name = "history_element",
+                .kind = KeyKind::integer,
+                .fallback = decl::absent("this element's number"),
+                .range = decl::at_least(1),
+                .meaning = "which element's rows of history_file"}},
       .rules = {"plastic: loading and unloading are required (inline or *_file)",
                 "give either a curve or its *_file, not both",
-                "the unloading curve reaches the largest load of the loading curve"}};
+                "the unloading curve reaches the largest load of the loading curve",
+                "history_file: kind = plastic only; a row for every point of the stage"}};
   return d;
 }
 
@@ -270,7 +284,24 @@ std::shared_ptr<const TipNormalLaw> read_tip_law(const DeclaredParams& element,
   s.points = static_cast<int>(g.names.size());
   s.friction = g.friction;
   if (has_blade) {
-    s.blade = read_blade_law(element.table("blade_law"), g.stiffness);
+    const DeclaredParams b = element.table("blade_law");
+    s.blade = read_blade_law(b, g.stiffness);
+    if (b.has("history_file")) {
+      if (!s.blade->has_history())
+        throw b.error("history_file", "needs kind = \"plastic\" (a linear law has no history)");
+      BladeHistoryFileSpec f;
+      f.file = b.path("history_file");
+      f.key = b.where() + ".history_file";
+      f.element = b.has("history_element") ? static_cast<int>(b.integer("history_element"))
+                                           : (g.element > 0 ? g.element : element_number(b.where()));
+      for (int k = 0; k < g.blades; ++k)
+        for (const std::string& name : g.names)
+          f.points.push_back("blade" + std::to_string(k + 1) + (name.empty() ? "" : "." + name));
+      double t = 0.0;
+      s.initial_blade = read_blade_history(f, &t);
+      s.initial_blade_source = "the blade-law history of " + f.file.string() + " (element " +
+                               std::to_string(f.element) + ", t = " + detail::format_number(t) + " s)";
+    }
   } else {
     if (!(g.stiffness > 0.0)) throw element.error("stiffness", "is required without a blade_law");
     s.blade = std::make_shared<LinearPenaltyLaw>(g.stiffness, element.where());

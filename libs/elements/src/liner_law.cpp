@@ -65,6 +65,9 @@ LinerLaw::LinerLaw(LinerLawParams p) : p_(std::move(p)), blade_(p_.blade) {
     RUB_DEMAND(i < tracks_.size() && w.size() == static_cast<std::size_t>(tracks_[i].cells()),
                "an initial wear map of the wrong size");
   }
+  RUB_DEMAND(p_.initial_blade.empty() ||
+                 p_.initial_blade.size() == static_cast<std::size_t>(p_.blades * p_.points),
+             "an initial blade-law history of the wrong size");
 }
 
 std::unique_ptr<History> LinerLaw::initial_history(int blades, int points) const {
@@ -74,6 +77,7 @@ std::unique_ptr<History> LinerLaw::initial_history(int blades, int points) const
                      " points, used on " + std::to_string(blades) + " x " + std::to_string(points));
   auto h = std::make_unique<LinerLawHistory>();
   h->points.assign(static_cast<std::size_t>(blades * points), BladeLawState{});
+  if (p_.initial_blade.size() == h->points.size()) h->points = p_.initial_blade;
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
     h->tracks.push_back(tracks_[i].initial_state());
     if (i < p_.initial_wear.size() && !p_.initial_wear[i].empty())
@@ -203,8 +207,10 @@ std::string LinerLaw::frozen_note() const {
          ": harmonic balance removes nothing and has no wipeout" +
          (p_.tracks.front().tip_wear_ratio > 0.0 ? " and no tip wear" : "") +
          "; the blade law is the contact law against that surface" +
-         (plastic ? ", its plasticity marched over the samples (two periods from the initial "
-                    "history, the second kept)"
+         (plastic ? ", its plasticity marched over the samples (two periods from " +
+                        (p_.initial_blade_source.empty() ? std::string("a virgin blade")
+                                                         : p_.initial_blade_source) +
+                        ", the second kept)"
                   : "");
 }
 

@@ -328,11 +328,13 @@ const ElementDeclaration& tip_contact_declaration() {
                     "friction_wear = 0.15, friction_casing = 0.3, density = 1500.0, width = [0.01, "
                     "0.012], smoothing_linear = 0.5, smoothing_cubic = 0.1, consumed_depth = "
                     "1.0e-8, tip_wear_ratio = 0.1 }",
-                    // Curves and the wipeout force from files (relative to the case file).
+                    // Curves and the wipeout force from files (relative to the case file), the
+                    // blade law started from a rubtm blade_history.csv.
                     "blades = 3\nrotor = \"disk\"\npoints = [{ radius = 0.3 }]\nclearance = 2.0e-5\n"
                     "blade_law = { loading_file = \"blade_loading.csv\", unloading_file = "
                     "\"blade_unloading.csv\", loading_high_file = \"blade_loading.csv\", "
-                    "unloading_high_file = \"blade_unloading.csv\", omega_high = 300.0 }\n"
+                    "unloading_high_file = \"blade_unloading.csv\", omega_high = 300.0, "
+                    "history_file = \"blade_history.csv\", history_element = 1 }\n"
                     "liner = { cells = 72, depth = 1.0e-3, cut_law_file = \"liner_cut.csv\", "
                     "width = 0.01, density = 1500.0, stagger = 0.3, wipeout_table = "
                     "\"wipeout.csv\" }",

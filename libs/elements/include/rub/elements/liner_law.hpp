@@ -58,6 +58,10 @@ struct LinerLawParams {
   std::vector<std::vector<double>> initial_wear{};
   // Where initial_wear came from, for notes ("the wear of run/wear.csv at t = 0.5 s").
   std::string initial_wear_source{};
+  // Per point [k * P + p], the blade law's committed state to start from
+  // (blade_history_file.hpp); empty: virgin. initial_blade_source says whence.
+  std::vector<BladeLawState> initial_blade{};
+  std::string initial_blade_source{};
   std::string where{};
 };
 
@@ -102,6 +106,12 @@ class LinerLaw final : public TipNormalLaw, public LinerWear {
 
   bool has_liner() const { return !tracks_.empty(); }
   const RadialLaw& blade() const { return *blade_; }
+  // The blade law's state of point k * P + p in a history of this law.
+  const BladeLawState& blade_state(const History& committed, int point) const {
+    return static_cast<const LinerLawHistory&>(committed).points[static_cast<std::size_t>(point)];
+  }
+  // Where the blade law's initial history came from ("" when virgin).
+  const std::string& initial_blade_source() const { return p_.initial_blade_source; }
 
  private:
   LinerLawParams p_;
