@@ -44,14 +44,19 @@ fs::path case_file() { return source_dir() / "data" / "paper" / "paper_rotor37.t
 // 13 % below rubhb's (5.8 % of the peak). Measured, worst harmonic gap over the 8 channels:
 // case settings 5.8e-2 (49,895 steps); rho_inf 1 1.4e-2 (80,193); rho_inf 1, dt_max 2e-6
 // 3.8e-3 (117,202); HB truncation is not it (H = 40 moves h12 by 0.1 %).
+// Run once per process (both test cases read it), never reused from an earlier run: a
+// folder left by a run with other settings would be compared as if it were this one.
 fs::path transient() {
+  static bool done = false;
   const fs::path out = output_root() / "tm";
-  if (!fs::exists(out / "summary.json")) {
+  if (!done) {
+    fs::remove_all(out);
     const double T = 2 * std::numbers::pi / kOmega;
     REQUIRE(run_rubtm({case_file().string(), "-o", out.string(), "--set",
                        "output.interval=" + num(T / kRows), "--set",
                        "timedomain.duration=" + num(kRevolutions * T), "--set", "timedomain.rho_inf=1.0", "--set",
                        "timedomain.dt_max=2.0e-6"}) == 0);
+    done = true;
   }
   return out;
 }
