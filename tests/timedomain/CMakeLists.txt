@@ -5,3 +5,7 @@ rub_add_test(test_step_control SOURCES test_step_control.cpp LIBS rub::timedomai
 rub_add_test(test_marcher_contacts SOURCES test_marcher_contacts.cpp LIBS rub::timedomain)
 rub_add_test(test_spin_up SOURCES test_spin_up.cpp LIBS rub::timedomain)
 rub_add_test(test_damping_at_speed SOURCES test_damping_at_speed.cpp LIBS rub::timedomain)
+rub_add_test(test_tolerance_proportionality SOURCES test_tolerance_proportionality.cpp
+             LIBS rub::cases TIMEOUT 300)
+target_compile_definitions(test_tolerance_proportionality PRIVATE
+  RUB_PAPER_ROTOR_DIR="${PROJECT_SOURCE_DIR}/data/models/paper_rotor")

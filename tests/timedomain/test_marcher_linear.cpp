@@ -186,7 +186,8 @@ TEST_CASE("Newmark average acceleration conserves the energy of an undamped line
       worst = std::max(worst, std::abs(energy(*to.q, *to.v) - e0) / e0);
     });
     INFO("adaptive " << adaptive << " worst relative energy drift " << worst);
-    CHECK(worst < 1e-12);
+    // Round-off only: the adaptive run (error per unit step) takes some 10^4 steps.
+    CHECK(worst < (adaptive ? 1e-10 : 1e-12));
   }
   // Generalised-alpha dissipates (rho_inf < 1), a sign the blend is present.
   MarcherOptions o = fixed(Scheme::generalized_alpha, 2e-3, 0.5);

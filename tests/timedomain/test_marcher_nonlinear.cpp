@@ -142,6 +142,9 @@ TEST_CASE("a stiff contact with too large a dt_min is a step collapse, the state
   o.tolerance = 1e-7;
   o.dt_max = 1e-3;
   o.dt_min = 1e-4;
+  // Error per step: the 1 us contact phase (3e6 rad/s) resolved to 1e-7 per unit
+  // step (error_time) would need steps below the 1e-10 s dt_min of the second run.
+  o.error_time = 0.0;
   Marcher m(model, raw(e), *schedule, o);
   m.set_state(0.0, Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, 1.0));
   double last_t = 0.0;
@@ -202,6 +205,7 @@ TEST_CASE("steps in which a contact opens or closes are at most dt_event") {
   o.tolerance = 1e-4;
   o.dt_max = 2e-3;
   o.dt_event = 1e-4;
+  o.error_time = 0.0;  // error per step: the steps away from contact grow to dt_max
   Marcher m(cc.model, raw(cc.elements), *schedule, o);
   m.set_state(0.0, start(0.0, 0.0, 0.0), start(0.0, 0.0, 0.0));
   int changes = 0;

@@ -157,8 +157,14 @@ struct Marcher::Impl {
     // The error weights' floor starts at the displacement the initial
     // acceleration gives over one longest step, so that a start from rest under
     // suddenly applied forces is not measured against zero.
-    peak_q = std::max(q.lpNorm<Eigen::Infinity>(),
-                      0.5 * opt.dt_max * opt.dt_max * a.lpNorm<Eigen::Infinity>());
+    // In the error weights (not Newton's), with the rotor turning, the floor is at least the motion that acceleration
+    // gives over a radian of the turn, |a| / omega^2 (the size of a response forced
+    // at the speed): a run from rest at a tight tolerance with the error per unit
+    // step (error_time) is otherwise measured against a vanishing motion, and its
+    // first steps collapse.
+    const double a0 = a.lpNorm<Eigen::Infinity>(), w0 = std::abs(instant.omega);
+    peak_q = std::max(q.lpNorm<Eigen::Infinity>(), 0.5 * opt.dt_max * opt.dt_max * a0);
+    error_floor = w0 > 0.0 ? a0 / (w0 * w0) : 0.0;
   }
 
   void refresh(double omega) {
@@ -220,6 +226,7 @@ struct Marcher::Impl {
   Eigen::VectorXd l_c, f_c, g_c, p_next;  // committed L_n, F_n, B-space g; loads at n+1
   Eigen::VectorXd q1, v1, a1, err_vec, e_trial;  // err_vec: estimate of the last accepted step
   double peak_q = 0.0;
+  double error_floor = 0.0;  // |a(t0)| / omega(t0)^2: the error weights' floor from the start
   long steps = 0, rejected = 0, newton = 0, factorizations = 0;
   double wall = 0.0;
   Status init_status = Status::ok;
@@ -333,9 +340,19 @@ MarcherSummary Marcher::Impl::advance_to(double t_end, const StepObserver& on_st
     bool quiet = new_events == 0;
     if (!opt.adaptive) e_trial = (ca_scale * h * h) * (a1 - a);
     if (opt.adaptive) {
-      const double qref = std::max({opt.displacement_scale, peak_q, x.lpNorm<Eigen::Infinity>()});
+      const double qref =
+          std::max({opt.displacement_scale, peak_q, error_floor, x.lpNorm<Eigen::Infinity>()});
       e_trial = (ca_scale * h * h) * (a1 - a);
-      const double err = error_norm(e_trial, x, qref);
+      // Error per unit step: the local error scaled to error_time of simulated time.
+      // Not in a step where a contact point opens or closes or a non-smooth force
+      // jumps: there the estimate measures the jump of the contact force inside the
+      // step (its error ~ h^2, not h^3), which the event rules (dt_event,
+      // force_change) bound by locating the event; scaled per unit step it would
+      // drive the step to dt_min at every impact.
+      const bool event = new_events > 0 || force_jump;
+      const double per_time =
+          opt.error_time > 0.0 && !event ? std::max(1.0, opt.error_time / h) : 1.0;
+      const double err = per_time * error_norm(e_trial, x, qref);
       using Limit = detail::StepController::Limit;
       bool ok = true;
       Limit why = Limit::error;
@@ -397,7 +414,7 @@ const History* Marcher::history(size_t element) const {
 }
 
 namespace {
-constexpr double kCheckpointVersion = 2.0;
+constexpr double kCheckpointVersion = 3.0;
 void put(std::vector<double>& out, const Eigen::VectorXd& x) {
   out.insert(out.end(), x.data(), x.data() + x.size());
 }
@@ -414,7 +431,7 @@ std::vector<double> Marcher::save() const {
   for (const Eigen::VectorXd* x : {&m.q, &m.v, &m.a, &m.l_c, &m.f_c, &m.g_c}) put(out, *x);
   out.insert(out.end(), {m.peak_q, m.linear->omega_ref(), static_cast<double>(m.steps),
                          static_cast<double>(m.rejected), static_cast<double>(m.newton),
-                         static_cast<double>(m.factorizations), m.wall});
+                         static_cast<double>(m.factorizations), m.wall, m.error_floor});
   m.controller.save(&out);
   out.push_back(static_cast<double>(m.contacts->size()));
   m.contacts->save(&out);
@@ -460,6 +477,9 @@ void Marcher::restore(std::span<const double> s) {
   m.newton = static_cast<long>(take());
   m.factorizations = static_cast<long>(take());
   m.wall = take();
+  m.error_floor = take();
+  if (!(m.error_floor >= 0.0 && std::isfinite(m.error_floor)))
+    throw InputError("checkpoint: the error weights' floor is out of range");
   const size_t nc = detail::StepController::kSavedSize;
   if (k + nc > s.size()) throw InputError("checkpoint: truncated");
   m.controller.load(s.data() + k);

@@ -78,6 +78,8 @@ void MarcherOptions::validate() const {
     bad("dt_event", dt_event, "must be >= 0 and <= dt_max (0: dt_max / 8)");
   if (!(force_change >= 0.0) || !std::isfinite(force_change))
     bad("force_change", force_change, "must be >= 0 (0: no limit)");
+  if (!(error_time >= 0.0) || !std::isfinite(error_time))
+    bad("error_time", error_time, "must be >= 0 (0: error per step)");
   if (quiet_steps < 1) bad("quiet_steps", quiet_steps, "must be >= 1");
   if (!(omega_refresh > 0.0) || !std::isfinite(omega_refresh))
     bad("omega_refresh", omega_refresh, "must be > 0");

@@ -18,7 +18,12 @@ StepController::StepController(const MarcherOptions& options) : o_(options) {
   reset(0.0);
 }
 
-double StepController::step_at(int level) const { return std::ldexp(o_.dt_max, -level); }
+// Half-octave ladder: h = dt_max 2^(-level/2); the even levels are exact halvings
+// (the fixed-step grid), the odd ones those times 1/sqrt(2).
+double StepController::step_at(int level) const {
+  const double h = std::ldexp(o_.dt_max, -(level / 2));
+  return level % 2 == 0 ? h : h * 0.70710678118654752440;
+}
 
 void StepController::reset(double t0) {
   t0_ = t0;
@@ -62,7 +67,7 @@ double StepController::propose(double t, double t_end, double* t_next) const {
 bool StepController::on_failure() {
   quiet_ = 0;
   level_ = std::max(level_, hint_level_);
-  ++level_;
+  level_ += 2;  // halves
   return level_ <= max_level_;
 }
 
@@ -71,12 +76,14 @@ bool StepController::on_rejection(Limit why, double err) {
   level_ = std::max(level_, hint_level_);
   switch (why) {
     case Limit::error: {
-      const double levels = std::ceil(std::log2(std::cbrt(2.0 * err)));
-      level_ += std::clamp(static_cast<int>(levels), 1, 8);
+      // err ~ h^3 per step, ~ h^2 per unit step (error_time): levels for err <= 1/2.
+      const double order = o_.error_time > 0.0 && step_at(level_) < o_.error_time ? 2.0 : 3.0;
+      const double levels = std::ceil(2.0 * std::log2(std::pow(2.0 * err, 1.0 / order)));
+      level_ += std::clamp(static_cast<int>(levels), 1, 16);
       break;
     }
     case Limit::contact_state: level_ = std::max(level_ + 1, event_level_); break;
-    case Limit::force_change: ++level_; break;
+    case Limit::force_change: level_ += 2; break;  // halves
   }
   return level_ <= max_level_;
 }

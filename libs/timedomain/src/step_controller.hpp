@@ -1,9 +1,11 @@
 #pragma once
-// Step-size control of the marcher on the ladder h = dt_max 2^-k.
+// Step-size control of the marcher on the half-octave ladder h = dt_max 2^(-k/2).
 //
 // Adaptive: after a converged step the local error estimate (scheme.hpp) is
 // measured in the weighted max norm err = max_i |e_i| / (tolerance (|q_i| + q_ref));
-// err > 1 rejects the step and goes down enough levels for err (h'/h)^3 <= 1/2;
+// multiplied by max(1, error_time / h) (error per unit step, MarcherOptions);
+// err > 1 rejects the step and goes down enough levels for err (h'/h)^p <= 1/2
+// (p = 2 per unit step, 3 per step);
 // a Newton failure or a retry Status halves the step. A step in which a
 // non-smooth element opens or closes is accepted only when h <= dt_event (else it
 // is redone at the largest ladder step <= dt_event), and within a step longer
@@ -11,7 +13,7 @@
 // force_change times its peak force so far (else the step is halved): contact
 // onsets and releases are thereby located to within dt_event. After
 // quiet_steps accepted steps with err <= 1/16 and no contact event the step
-// doubles. A step below dt_min is a step collapse. An element's step hint caps
+// grows by sqrt(2) (one level). A step below dt_min is a step collapse. An element's step hint caps
 // the proposals at the deepest ladder step it allows (the error control's own
 // level is kept; a rejection goes down from the level actually tried).
 // Fixed (adaptive = false): steps of dt_max on the grid t0 + k dt_max; a failed

@@ -18,7 +18,7 @@
 //    independent ones folded in exactly; speed-dependent ones, e.g. gyroscopics,
 //    and the model's K(omega) held at a reference speed refreshed when omega
 //    moves by omega_refresh), S(h) factorised once per step size on the ladder
-//    dt_max 2^-k and cached (LRU) with W = S^-1 B.
+//    dt_max 2^(-k/2) and cached (LRU) with W = S^-1 B.
 //  - condensed_newton.hpp: the exact residual and Newton on the non-linear DOFs
 //    only (a small dense solve on the DOFs of the elements in contact), the
 //    full state recovered by one product; condensed_newton = false gives the
@@ -72,11 +72,20 @@ struct MarcherOptions {
   // motion the initial acceleration gives over one longest step);
   // max_norm_error = true: the largest such ratio instead (stricter).
   bool max_norm_error = false;
+  // Error per unit step (tolerance proportionality): the step's weighted error is
+  // multiplied by error_time / h (not below 1) before it is compared with 1, so that
+  // the tolerance bounds the relative error accumulated over error_time seconds of
+  // simulated time rather than the error of one step. The accepted steps then follow
+  // h^2 ~ tolerance and the global error of a run falls in proportion to the
+  // tolerance (a step's local error ~ h^3 adds up over duration / h steps);
+  // 0: error per step (the step follows h^3 ~ tolerance and the global error
+  // tolerance^(2/3), until dt_max caps the step).
+  double error_time = 0.1;   // s
   double dt_event = 0.0;     // s: a step in which a contact point opens or closes must
                              // be <= dt_event (0: dt_max / 8)
   double force_change = 0.5;  // within a step > dt_event a non-smooth element's force may
                               // change by at most this fraction of its peak so far (0: off)
-  int quiet_steps = 4;        // accepted quiet steps before the step doubles
+  int quiet_steps = 4;        // accepted quiet steps before the step grows (by sqrt 2)
   double omega_refresh = 0.05;  // relative speed change that refreshes the factorised matrices
   int cache_size = 6;           // factorisations kept (least recently used dropped)
   Index dense_limit = 200;      // models up to this size use dense factorisations

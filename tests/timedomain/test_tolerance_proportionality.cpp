@@ -1,0 +1,42 @@
+// Tolerance proportionality of the marcher (issue 13 item 1) on the issue's
+// stiff rub case, data/models/paper_rotor/centreline_snub.toml (the 100-DOF
+// rotor, Rayleigh damping, an unbalance at the disk, a centreline snub
+// disk-to-ground of stiffness 1e7 N/m with friction), at the default dt_max.
+// Kept to seconds: the ramp 40 -> 68 Hz is run in 0.3 s instead of 2 s, and the
+// clearance is 5e-5 m instead of 1.5e-4 m so that the disk still rubs the snubber
+// in the faster sweep. The error of disk.x (its whole history, sampled every
+// 1e-4 s, relative to the peak) against a run at tolerance 1e-7 must fall by at
+// least 5 for each decade of tolerance (1e-3 -> 1e-4 -> 1e-5), and stay within
+// a factor 10 of the tolerance.
+
+#include <doctest/doctest.h>
+
+#include "work_precision.hpp"
+
+using namespace rub;
+
+TEST_CASE("the error of a rub run falls in proportion to the tolerance") {
+  LoadOptions lo;
+  lo.overrides = {"speed.duration=0.3", "timedomain.duration=0.3", "element.2.clearance=5e-5"};
+  const Case c = load_case(std::string(RUB_PAPER_ROTOR_DIR) + "/centreline_snub.toml", lo);
+  REQUIRE(c.timedomain.dt_max == 1e-4);  // the default
+  auto run = [&](double tolerance) {
+    MarcherOptions o = c.timedomain;
+    o.tolerance = tolerance;
+    bench::SampledRun r = bench::sampled_run(c, o, 0.3, "disk.x", 1e-4);
+    INFO(r.summary.brief());
+    REQUIRE(r.summary.ok());
+    return r;
+  };
+  const bench::SampledRun ref = run(1e-7);
+  CHECK(ref.summary.contact_events > 0);  // the disk rubs
+  CHECK(ref.peak() > 5e-5);
+  double last = 0.0;
+  for (double tolerance : {1e-3, 1e-4, 1e-5}) {
+    const bench::RunError e = bench::run_error(run(tolerance), ref);
+    INFO("tolerance " << tolerance << ": history error " << e.history << ", peak error " << e.peak);
+    CHECK(e.history < 10.0 * tolerance);
+    if (last > 0.0) CHECK(last / e.history >= 5.0);
+    last = e.history;
+  }
+}
