@@ -103,7 +103,7 @@ TEST_CASE("the Jeffcott example: every v1 section is read") {
   CHECK(c.duration == 0.5);
   CHECK(c.timedomain.scheme == rub::Scheme::generalized_alpha);
   CHECK(c.timedomain.rho_inf == 0.9);
-  CHECK(c.timedomain.tolerance == 1e-6);
+  CHECK(c.timedomain.tolerance == 1e-3);
   CHECK(c.timedomain.dt_max == 1e-4);
   CHECK(c.timedomain.dt_min == 1e-10);
   CHECK(c.harmonic.harmonics == 7);

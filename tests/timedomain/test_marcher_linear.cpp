@@ -182,12 +182,18 @@ TEST_CASE("Newmark average acceleration conserves the energy of an undamped line
     Marcher m(model, {}, *schedule, o);
     m.set_state(0.0, q0, v0);
     double worst = 0.0;
-    m.advance_to(2.0, [&](const MarchPoint&, const MarchPoint& to) {
+    const MarcherSummary s = m.advance_to(2.0, [&](const MarchPoint&, const MarchPoint& to) {
       worst = std::max(worst, std::abs(energy(*to.q, *to.v) - e0) / e0);
     });
-    INFO("adaptive " << adaptive << " worst relative energy drift " << worst);
-    // Round-off only: the adaptive run (error per unit step) takes some 10^4 steps.
-    CHECK(worst < (adaptive ? 1e-10 : 1e-12));
+    REQUIRE(s.ok());
+    MESSAGE("adaptive " << adaptive << ": " << s.steps << " steps, worst relative energy drift "
+                        << worst);
+    // Each step conserves the energy exactly (average acceleration, any h), so the
+    // drift is round-off, which grows with the number of steps: at most 1e-15 (about
+    // 5 ulp) per step. The fixed run takes 1,000 steps; the adaptive one (error per
+    // unit step, tolerance 1e-5) takes many more, and a drift of the scheme's own
+    // (a blend left in, a wrong gamma: 1e-6 and more, see below) stays far above.
+    CHECK(worst < 1e-15 * static_cast<double>(s.steps));
   }
   // Generalised-alpha dissipates (rho_inf < 1), a sign the blend is present.
   MarcherOptions o = fixed(Scheme::generalized_alpha, 2e-3, 0.5);

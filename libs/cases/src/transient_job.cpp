@@ -85,6 +85,11 @@ void write_summary(const Case& c, const MarcherSummary& s, double wall, long row
         << "  \"contact_events_per_point\": " << contact_counts_json(c, s) << ",\n"
         << "  \"t_end\": " << json_number(s.t_end) << ",\n"
         << "  \"duration\": " << json_number(c.duration) << ",\n"
+        // The step control the run used ([timedomain] keys, defaults filled in).
+        << "  \"error_control\": {\"adaptive\": " << (c.timedomain.adaptive ? "true" : "false")
+        << ", \"tolerance\": " << json_number(c.timedomain.tolerance)
+        << ", \"error_time\": " << json_number(c.timedomain.error_time)
+        << ", \"dt_max\": " << json_number(c.timedomain.dt_max) << "},\n"
         << "  \"history_rows\": " << rows << ",\n"
         << speed_fields(*c.schedule)
         << "  \"notes\": " << notes.json() << ",\n"

@@ -54,7 +54,12 @@ enum class Scheme { generalized_alpha, hht, newmark };
 struct MarcherOptions {
   Scheme scheme = Scheme::generalized_alpha;
   double rho_inf = 0.9;      // spectral radius at infinite frequency, [0, 1]
-  double tolerance = 1e-6;   // local error tolerance on displacement (relative + absolute)
+  // Error tolerance on displacement (relative + absolute; with error_time > 0 the
+  // error accumulated over error_time, about the run's global error relative to the
+  // peak response; README "Work-precision"). 1e-3: on the issue-13 rub case a
+  // history error of 8e-4 at 1.5x the steps of the former per-step default 1e-6,
+  // whose error was 3e-3.
+  double tolerance = 1e-3;
   double dt_max = 1e-4;      // s
   double dt_min = 1e-10;     // s: below this the run stops with "step collapse"
   double dt_initial = 0.0;   // s; 0: dt_max / 16
