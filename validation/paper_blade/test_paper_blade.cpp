@@ -33,10 +33,21 @@ constexpr double kFrom = 575.0, kTo = 605.0, kRate = 0.05, kDuration = 1.03;
 constexpr double kSpot = 0.0, kSpotHalf = 0.05;  // the high spot: angle 0, width 0.1 rad
 const std::string kCase = "paper_blade_a.toml";
 
+// The step control of every run: the error per step at 1e-3 (error_time 0), as
+// before the error per unit step became the default. Per unit step the blade's
+// lightly damped kHz modes rung by each contact hold the step far below dt_max:
+// measured on the CI sweep of blade A at the case's density (1,000 kg/m^3, 186
+// contact events), against a run per unit step at 1e-2 (1.53 M steps):
+//   per step 1e-3:      71 k steps, peak of c50.y 0.9 % low, per-revolution
+//                       amplitude within 3.6 %, resonance 0.3 rad/s early;
+//   per unit step 1e-1: 594 k steps (8.3x), peak 0.16 %, amplitudes 0.2 %.
+// The asserts' margins (stated at each) are far wider than the former.
+const std::string kStepControl[] = {"timedomain.tolerance=1e-3", "timedomain.error_time=0"};
+
 std::vector<std::string> sweep(double to = kTo, double duration = kDuration) {
   return sets({"speed.from_omega=" + num(kFrom), "speed.to_omega=" + num(to),
                "speed.rate=" + num(kRate), "timedomain.duration=" + num(duration),
-               "timedomain.tolerance=1e-3"});
+               kStepControl[0], kStepControl[1]});
 }
 
 std::vector<std::string> density(double rho) {
@@ -370,7 +381,7 @@ TEST_CASE("the wear map (Fig 20): lobes = response / rotation frequency, phase a
     const fs::path csv = table(name, w_end);
     const fs::path d = rubtm(kCase, name,
                              density(10000.0) +
-                                 sets({"timedomain.duration=" + num(t_hold + 0.6), "timedomain.tolerance=1e-3",
+                                 sets({"timedomain.duration=" + num(t_hold + 0.6), kStepControl[0], kStepControl[1],
                                        "speed.schedule=\"table\"", "speed.file=\"" + csv.string() + "\""}) +
                                  std::vector<std::string>{"--unset", "speed.law", "--unset", "speed.rate", "--unset",
                                                           "speed.reference_mode", "--unset", "speed.reference_order",

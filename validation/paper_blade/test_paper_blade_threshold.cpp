@@ -34,6 +34,8 @@ std::vector<std::string> ci_sweep(double rho) {
   for (const std::string& kv :
        {std::string("speed.from_omega=575.0"), std::string("speed.to_omega=605.0"), std::string("speed.rate=0.05"),
         std::string("timedomain.duration=1.03"), std::string("timedomain.tolerance=1e-3"),
+        // the error per step, as the study file's runs (test_paper_blade.cpp: kStepControl)
+        std::string("timedomain.error_time=0"),
         "element.1.liner.density=" + num(rho), "element.2.liner.density=" + num(rho),
         "element.3.liner.density=" + num(rho)})
     s.insert(s.end(), {"--set", kv});

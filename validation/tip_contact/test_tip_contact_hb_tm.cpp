@@ -63,7 +63,8 @@ TEST_CASE("six reduced blades against an oval casing: rubhb harmonics = rubtm st
                                       "timedomain.duration=" + num(kPeriods * T)};
   if (RUB_LONG)
     tm_args.insert(tm_args.end(), {"--set", "timedomain.dt_max=" + num(T / 4096), "--set",
-                                   "timedomain.tolerance=1e-8"});
+                                   "timedomain.tolerance=1e-8", "--set",
+                                   "timedomain.error_time=0"});  // 1e-8 per step, as chosen
   REQUIRE(run_rubtm(tm_args) == 0);
   const Table frf = read_table(hb / "frf.csv");
   REQUIRE(frf.rows() == 1);
