@@ -164,7 +164,7 @@ struct Marcher::Impl {
     // first steps collapse.
     const double a0 = a.lpNorm<Eigen::Infinity>(), w0 = std::abs(instant.omega);
     peak_q = std::max(q.lpNorm<Eigen::Infinity>(), 0.5 * opt.dt_max * opt.dt_max * a0);
-    error_floor = w0 > 0.0 ? a0 / (w0 * w0) : 0.0;
+    error_floor = w0 > 0.0 && opt.error_time > 0.0 ? a0 / (w0 * w0) : 0.0;
   }
 
   void refresh(double omega) {

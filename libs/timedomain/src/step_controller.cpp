@@ -9,7 +9,8 @@
 
 namespace rub::detail {
 
-StepController::StepController(const MarcherOptions& options) : o_(options) {
+StepController::StepController(const MarcherOptions& options)
+    : o_(options), per_octave_(options.error_time > 0.0 ? 2 : 1) {
   dt_event_ = std::max(o_.dt_event > 0.0 ? o_.dt_event : o_.dt_max / 8.0, o_.dt_min);
   max_level_ = 0;
   while (step_at(max_level_ + 1) >= o_.dt_min * (1.0 - 1e-12) && max_level_ < 1000) ++max_level_;
@@ -18,9 +19,12 @@ StepController::StepController(const MarcherOptions& options) : o_(options) {
   reset(0.0);
 }
 
-// Half-octave ladder: h = dt_max 2^(-level/2); the even levels are exact halvings
-// (the fixed-step grid), the odd ones those times 1/sqrt(2).
+// Error per unit step: the half-octave ladder h = dt_max 2^(-level/2) (the even
+// levels exact halvings, the fixed-step grid; the odd ones those times 1/sqrt(2)).
+// Error per step (error_time 0): the octave ladder h = dt_max 2^-level, the control
+// as it was before the error per unit step (the same steps).
 double StepController::step_at(int level) const {
+  if (per_octave_ == 1) return std::ldexp(o_.dt_max, -level);
   const double h = std::ldexp(o_.dt_max, -(level / 2));
   return level % 2 == 0 ? h : h * 0.70710678118654752440;
 }
@@ -67,7 +71,7 @@ double StepController::propose(double t, double t_end, double* t_next) const {
 bool StepController::on_failure() {
   quiet_ = 0;
   level_ = std::max(level_, hint_level_);
-  level_ += 2;  // halves
+  level_ += per_octave_;  // halves
   return level_ <= max_level_;
 }
 
@@ -78,12 +82,13 @@ bool StepController::on_rejection(Limit why, double err) {
     case Limit::error: {
       // err ~ h^3 per step, ~ h^2 per unit step (error_time): levels for err <= 1/2.
       const double order = o_.error_time > 0.0 && step_at(level_) < o_.error_time ? 2.0 : 3.0;
-      const double levels = std::ceil(2.0 * std::log2(std::pow(2.0 * err, 1.0 / order)));
-      level_ += std::clamp(static_cast<int>(levels), 1, 16);
+      const double levels =
+          std::ceil(per_octave_ * std::log2(std::pow(2.0 * err, 1.0 / order)));
+      level_ += std::clamp(static_cast<int>(levels), 1, 8 * per_octave_);
       break;
     }
     case Limit::contact_state: level_ = std::max(level_ + 1, event_level_); break;
-    case Limit::force_change: level_ += 2; break;  // halves
+    case Limit::force_change: level_ += per_octave_; break;  // halves
   }
   return level_ <= max_level_;
 }

@@ -1,5 +1,6 @@
 #pragma once
-// Step-size control of the marcher on the half-octave ladder h = dt_max 2^(-k/2).
+// Step-size control of the marcher on the half-octave ladder h = dt_max 2^(-k/2)
+// (error per unit step, error_time > 0) or the octave ladder dt_max 2^-k (per step).
 //
 // Adaptive: after a converged step the local error estimate (scheme.hpp) is
 // measured in the weighted max norm err = max_i |e_i| / (tolerance (|q_i| + q_ref));
@@ -13,7 +14,7 @@
 // force_change times its peak force so far (else the step is halved): contact
 // onsets and releases are thereby located to within dt_event. After
 // quiet_steps accepted steps with err <= 1/16 and no contact event the step
-// grows by sqrt(2) (one level). A step below dt_min is a step collapse. An element's step hint caps
+// grows by one level (sqrt 2 or 2). A step below dt_min is a step collapse. An element's step hint caps
 // the proposals at the deepest ladder step it allows (the error control's own
 // level is kept; a rejection goes down from the level actually tried).
 // Fixed (adaptive = false): steps of dt_max on the grid t0 + k dt_max; a failed
@@ -60,6 +61,7 @@ class StepController {
   double step_at(int level) const;
   MarcherOptions o_;
   double dt_event_;
+  int per_octave_;   // ladder levels per halving: 2 (error per unit step), 1 (per step)
   int max_level_;    // deepest level with h >= dt_min
   int event_level_;  // shallowest level with h <= dt_event
   int level_ = 0;
