@@ -1,5 +1,6 @@
 # Harmonic-balance tests (label unit).
-set(_rub_hb_tests aft linear jacobian structured duffing gap continuation stability hill_arnoldi history)
+set(_rub_hb_tests aft linear jacobian structured duffing gap continuation stability hill_arnoldi history
+    receptance)
 if(NOT RUB_SANITIZE)  # the allocation counter interposes malloc, which ASan owns
   list(APPEND _rub_hb_tests no_allocation)
 endif()

@@ -9,6 +9,8 @@
 //   3. a 400-DOF spring-mass chain with a cubic spring at its tip, H = 7
 //   4. the same chain at 1,000 DOFs, H = 5 (issue 13 item 4: >= 200 points/s)
 //      (condensation onto one DOF; the linear part dominates);
+// for 3 and 4 a table of the receptance methods side by side (sparse_lu, the
+// method before issue 13 item 4; factorised, KLU; modal; automatic) in CPU time;
 // and, as a side-by-side reference, the AFT Jacobian block by FFT of the
 // sampled Jacobian against the dense product P diag(J) T it replaces.
 // Run: OPENBLAS_NUM_THREADS=1 ./bench_hb
@@ -17,6 +19,8 @@
 #include <Eigen/SparseCore>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -48,7 +52,8 @@ LinearModel chain(int n, double m, double k) {
 
 void report(const char* name, const HarmonicOptions& o, const HarmonicSummary& s) {
   const double it_per_point = s.points > 0 ? double(s.corrector_iterations) / s.points : 0.0;
-  std::printf("%-34s H=%-3d N=%-4d %s\n", name, o.harmonics, o.resolved_samples(), s.brief().c_str());
+  std::printf("%-34s H=%-3d N=%-4d %s [%s]\n", name, o.harmonics, o.resolved_samples(),
+              s.brief().c_str(), s.receptance.c_str());
   std::printf("    %6ld points  %8.1f points/s  %5.2f corrector iterations/point  "
               "%ld residuals, %ld Jacobians\n",
               s.points, s.points / s.wall_time_s, it_per_point, s.residual_evaluations,
@@ -60,6 +65,58 @@ void report(const char* name, const HarmonicOptions& o, const HarmonicSummary& s
               100 * (s.wall_time_s - s.aft_time_s - s.linear_time_s - s.stability_time_s) / s.wall_time_s);
   for (size_t i = 0; i < s.turning_point_omegas.size(); ++i)
     std::printf("    turning point %zu at omega = %.5f rad/s\n", i + 1, s.turning_point_omegas[i]);
+}
+
+double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+double load_average() {
+  double l[1] = {0.0};
+  return getloadavg(l, 1) == 1 ? l[0] : -1.0;
+}
+
+const char* receptance_key(ReceptanceMethod m) {
+  switch (m) {
+    case ReceptanceMethod::automatic: return "automatic";
+    case ReceptanceMethod::modal: return "modal";
+    case ReceptanceMethod::factorised: return "factorised";
+    case ReceptanceMethod::sparse_lu: return "sparse_lu";
+  }
+  return "?";
+}
+
+// One curve per receptance method, side by side: points/s in CPU time (the whole
+// run, and without the one-time set-up), the set-up, and the largest difference
+// of every point's coefficients from the first method's (same points expected).
+void receptance_table(const char* name, const LinearModel& model,
+                      const std::vector<const Element*>& elements, HarmonicOptions o) {
+  std::printf("%s: receptance methods side by side (load %.1f)\n", name, load_average());
+  std::printf("    %-11s %-36s %6s %9s %10s %12s %9s %10s\n", "receptance", "used", "points",
+              "CPU s", "points/s", "w/o set-up", "set-up s", "max diff");
+  std::vector<Eigen::MatrixXd> reference;
+  for (ReceptanceMethod m : {ReceptanceMethod::sparse_lu, ReceptanceMethod::factorised,
+                             ReceptanceMethod::modal, ReceptanceMethod::automatic}) {
+    o.receptance = m;
+    std::vector<Eigen::MatrixXd> coefficients;
+    const double c0 = cpu_seconds();
+    const auto s = run_harmonic(model, elements, o, [&coefficients](const Solution& p) {
+      coefficients.push_back(p.coefficients);
+    });
+    const double cpu = cpu_seconds() - c0;
+    double diff = 0.0;
+    if (reference.empty()) {
+      reference = coefficients;
+    } else if (coefficients.size() != reference.size()) {
+      diff = -1.0;  // a different curve
+    } else {
+      for (size_t i = 0; i < coefficients.size(); ++i)
+        diff = std::max(diff, (coefficients[i] - reference[i]).cwiseAbs().maxCoeff() /
+                                  reference[i].cwiseAbs().maxCoeff());
+    }
+    std::printf("    %-11s %-36s %6ld %9.3f %10.1f %12.1f %9.3f %10.2e%s\n", receptance_key(m),
+                s.receptance.c_str(), s.points, cpu, s.points / cpu,
+                s.points / std::max(cpu - s.linear_setup_s, 1e-9), s.linear_setup_s, diff,
+                s.ok() ? "" : "  (not ok)");
+  }
 }
 
 void aft_reference(int h, int n) {
@@ -121,6 +178,9 @@ void chain_with_tip_spring(int n, int harmonics, std::vector<StabilityMethod> st
                              (stability == StabilityMethod::hill ? ", Hill" : "");
     report(name.c_str(), o, s);
   }
+  o.stability = StabilityMethod::none;
+  const std::string name = std::to_string(n) + "-DOF chain, H = " + std::to_string(harmonics);
+  receptance_table(name.c_str(), model, {cubic.get(), damper.get(), load.get()}, o);
 }
 
 }  // namespace

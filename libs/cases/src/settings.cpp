@@ -57,6 +57,9 @@ constexpr std::pair<const char*, HillSorting> kHillSortings[] = {
     {"imaginary", HillSorting::imaginary}, {"symmetric", HillSorting::symmetric}};
 constexpr std::pair<const char*, HillSolver> kHillSolvers[] = {
     {"automatic", HillSolver::automatic}, {"dense", HillSolver::dense}, {"arnoldi", HillSolver::arnoldi}};
+constexpr std::pair<const char*, ReceptanceMethod> kReceptances[] = {
+    {"automatic", ReceptanceMethod::automatic}, {"modal", ReceptanceMethod::modal},
+    {"factorised", ReceptanceMethod::factorised}, {"sparse_lu", ReceptanceMethod::sparse_lu}};
 
 }  // namespace
 
@@ -130,6 +133,7 @@ void bind_harmonic(const TomlParams& p, double omega0, HarmonicOptions* h) {
   h->corrector = choice(p, "corrector", d.corrector, kCorrectors);
   h->linear_solver = choice(p, "linear_solver", d.linear_solver, kCorrectorSolvers);
   h->sparse_jacobians = p.boolean_or("sparse_jacobians", d.sparse_jacobians);
+  h->receptance = choice(p, "receptance", d.receptance, kReceptances);
   h->max_points = integer("max_points", d.max_points);
   h->target_iterations = integer("target_iterations", d.target_iterations);
   h->max_tangent_angle = p.number_or("max_tangent_angle", d.max_tangent_angle);

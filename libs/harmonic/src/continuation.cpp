@@ -26,11 +26,13 @@ std::string number(double x) {
   return s.str();
 }
 
-void finish(HarmonicSummary* s, const HarmonicSystem& system, Clock::time_point t0) {
+void finish(HarmonicSummary* s, HarmonicSystem& system, Clock::time_point t0) {
   s->wall_time_s = seconds_since(t0);
   s->samples = system.samples();
   s->aft_time_s = system.stats().aft_s;
   s->linear_time_s = system.stats().linear_s;
+  s->receptance = system.linear_part().method_name();
+  s->linear_setup_s = system.linear_part().setup_seconds();
   s->residual_evaluations = system.stats().residuals;
   s->jacobian_evaluations = system.stats().jacobians;
 }

@@ -55,7 +55,7 @@ HarmonicSystem::HarmonicSystem(const LinearModel& model, std::vector<const Eleme
   m_ = static_cast<Index>(nl_.size());
 
   aft_ = std::make_unique<Aft>(h_, n_);
-  linear_ = std::make_unique<LinearPart>(structure_, nl_, h_, n_, nu_);
+  linear_ = std::make_unique<LinearPart>(structure_, nl_, h_, n_, nu_, options.receptance);
 
   std::map<std::pair<Index, Index>, Index> pair_index;
   for (const Element* e : nonlinear_) {
@@ -430,18 +430,18 @@ Eigen::MatrixXd HarmonicSystem::full_coefficients(const Eigen::Ref<const Eigen::
     if (!sample_forces(omega, false, &fs_)) fs_.setZero();
     aft_->forward(fs_, fc_);
   }
-  Eigen::VectorXcd f(m_), q(n);
+  Eigen::MatrixXcd f(m_, h_ + 1), q;
   for (int k = 0; k <= h_; ++k) {
-    const HarmonicBlock& blk = linear_->block(k);
-    f.real() = fc_.col(cosine_column(k));
+    f.col(k).real() = fc_.col(cosine_column(k));
     if (k > 0)
-      f.imag() = -fc_.col(sine_column(k));
+      f.col(k).imag() = -fc_.col(sine_column(k));
     else
-      f.imag().setZero();
-    q = blk.z;
-    if (m_ > 0) q += blk.x * f;
-    out.col(cosine_column(k)) = q.real();
-    if (k > 0) out.col(sine_column(k)) = -q.imag();
+      f.col(k).imag().setZero();
+  }
+  linear_->full_response(f, &q);
+  for (int k = 0; k <= h_; ++k) {
+    out.col(cosine_column(k)) = q.col(k).real();
+    if (k > 0) out.col(sine_column(k)) = -q.col(k).imag();
   }
   return out;
 }

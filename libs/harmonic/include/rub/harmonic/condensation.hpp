@@ -16,15 +16,38 @@
 // and of the load samples (no factorisation):
 //   dR_k = -Y_k^T D'_k X_k (Y_k = D_k^{-T} B),  dS_k = -S_k dR_k S_k,
 //   dqlin_k = Y_k^T (P'_k - D'_k z_k).
+//
+// How R_k is computed (HarmonicOptions::receptance, issue 13 item 4):
+//  - modal: by modal synthesis from the undamped modes, computed once (dense,
+//    O(n^3) at the first update), with the local dampers kept exact on the
+//    boundary rows; no factorisation per speed (modal_receptance.hpp). Exact for
+//    proportional (Rayleigh, Caughey, modal) damping plus local dampers; for other
+//    damping it drops the off-diagonal modal damping (damping_defect() says how
+//    far C is from diagonal in the modes). Needs K, C, M speed independent and
+//    symmetric, M and K positive definite. X_k and z_k are not formed; the full
+//    response comes from full_response().
+//  - factorised: D_k factorised per harmonic and speed: dense LU up to 200 DOFs,
+//    else KLU with the analysis and pivot order kept from speed to speed
+//    (klu_lu.hpp); D'_k from central differences only when the structure is
+//    speed dependent; Y_k = X_k when D_k is symmetric.
+//  - sparse_lu: Eigen's SparseLU analysed and factorised afresh per harmonic and
+//    speed (the method before issue 13 item 4; the benchmarks' reference).
+//  - automatic: modal where exact, for 200 < n <= 2000 DOFs and |E| <= 64
+//    boundary rows (below, the dense LU is as cheap; above, the set-up grows past
+//    seconds); factorised otherwise.
+// A speed at which the modal sum is singular (a harmonic exactly on an undamped
+// mode, with the damping local) is factorised instead.
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <complex>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "rub/elements/element.hpp"
 #include "rub/harmonic/aft.hpp"
+#include "rub/harmonic/options.hpp"
 #include "rub/model/linear_model.hpp"
 #include "rub/structure/linear_structure.hpp"
 
@@ -34,17 +57,26 @@ struct HarmonicBlock {
   Eigen::MatrixXcd r;           // m x m receptance R_k = B^T D_k^{-1} B
   Eigen::MatrixXcd s, ds;       // m x m condensed dynamic stiffness S_k = R_k^{-1} and d/dW
   Eigen::VectorXcd qlin, dqlin;  // m: linear response to the loads at N, and d/dW
-  Eigen::MatrixXcd x;           // n x m: D^{-1} B
-  Eigen::VectorXcd z;           // n: D^{-1} P
+  Eigen::MatrixXcd x;           // n x m: D^{-1} B (factorised methods only; else empty)
+  Eigen::VectorXcd z;           // n: D^{-1} P (factorised methods only; else empty)
 };
+
+namespace detail {
+class KluLu;
+class ModalReceptance;
+}  // namespace detail
 
 class LinearPart {
  public:
   // structure must outlive the object: its folded and speed_linear elements give
   // C(W), K(W), its loads P; `nonlinear_dofs` are the sorted global rows of the
   // non-linear elements.
+  // `method` chooses the receptance (above); modal on a structure it cannot
+  // handle (speed dependent, unsymmetric, M or K not positive definite) throws
+  // InputError at the first update naming [harmonic] receptance.
   LinearPart(const LinearStructure& structure, std::vector<Index> nonlinear_dofs, int harmonics,
-             int samples, int nu);
+             int samples, int nu, ReceptanceMethod method = ReceptanceMethod::automatic);
+  ~LinearPart();
 
   // Computes every block at speed omega (and the W-derivatives when asked).
   // Nothing is recomputed when omega (and the derivative request) are unchanged.
@@ -57,6 +89,19 @@ class LinearPart {
   const HarmonicBlock& block(int k) const { return blocks_[static_cast<size_t>(k)]; }
   const std::string& message() const { return message_; }
   const std::vector<Index>& nonlinear_dofs() const { return nl_; }
+
+  // Every DOF's complex amplitudes Q_k = X_k F_k + z_k (n x (H + 1)) at the last
+  // speed, from the non-linear forces' amplitudes F_k (m x (H + 1)).
+  void full_response(const Eigen::MatrixXcd& f, Eigen::MatrixXcd* q) const;
+
+  // The method in use (modal or factorised once automatic is resolved at the
+  // first update), its name ("modal", "modal (modal-damping approximation)",
+  // "factorised (dense LU)", "factorised (KLU)", "sparse_lu"), the modal damping
+  // defect (modal_receptance.hpp; 0 otherwise) and the one-time set-up's seconds.
+  ReceptanceMethod method() const { return method_; }
+  std::string method_name() const;
+  double damping_defect() const;
+  double setup_seconds() const { return setup_s_; }
 
   // The loads' complex amplitudes P_k (n) at the last speed.
   const Eigen::VectorXcd& load(int k) const { return loads_k_[static_cast<size_t>(k)]; }
@@ -86,6 +131,25 @@ class LinearPart {
   std::vector<HarmonicBlock> blocks_;
   std::vector<Eigen::VectorXcd> loads_k_;
   std::string message_;
+  ReceptanceMethod method_;
+  bool resolved_ = false;
+  bool factorised_blocks_ = true;  // the blocks of the last update came from a factorisation
+  double setup_s_ = 0.0;
+  std::unique_ptr<detail::ModalReceptance> modal_;
+  std::vector<std::unique_ptr<detail::KluLu>> klu_;  // per harmonic
+  // KLU: K, C and M on their union pattern (kept while the structure is speed
+  // independent), D_k and D'_k on it, B, and whether D_k is symmetric.
+  Eigen::SparseMatrix<std::complex<double>> ku_, cu_, mu_, d_, dd_;
+  Eigen::MatrixXcd b_, y_, ddx_;
+  Eigen::VectorXcd ddz_;
+  std::vector<Eigen::VectorXcd> pp_, pm_, dp_;
+  std::vector<double> kr_, cr_, mr_;
+  bool klu_ready_ = false, symmetric_ = false;
+  // Chooses the method (automatic) and builds the modes on the first update.
+  void resolve();
+  bool update_modal(double omega, bool derivatives);
+  bool update_factorised(double omega, bool derivatives);
+  bool update_klu(double omega, bool derivatives);
 };
 
 }  // namespace rub

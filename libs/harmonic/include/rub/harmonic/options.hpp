@@ -27,6 +27,15 @@ enum class HillSorting { imaginary, symmetric };
 // imaginary axis by shift-invert Arnoldi (sparse); automatic: dense up to
 // n (2H+1) = 200 unknowns, Arnoldi above (stability.hpp).
 enum class HillSolver { automatic, dense, arnoldi };
+// How the linear part's receptance is computed at each speed (condensation.hpp):
+// modal synthesis (the modes once, no factorisation per speed), a factorisation
+// per harmonic and speed (dense LU up to 200 DOFs, KLU with its analysis and pivot
+// order kept above), Eigen's SparseLU analysed and factorised afresh at every speed
+// (the method before issue 13 item 4, kept as the benchmarks' reference), or
+// automatic: modal where it is exact and cheap (speed-independent, symmetric,
+// proportional or local damping, 200 < n <= 2000 DOFs, |E| <= 64 boundary rows),
+// factorised otherwise.
+enum class ReceptanceMethod { automatic, modal, factorised, sparse_lu };
 
 struct HarmonicOptions {
   // Discretisation.
@@ -36,6 +45,7 @@ struct HarmonicOptions {
                       // non-linear element is not smooth (contact); otherwise N > 2H
   int nu = 1;         // omega / w: 1 for engine orders, > 1 for sub-harmonic solutions
   bool sparse_jacobians = true;  // take SparseJacobian elements' Jacobians as triplets
+  ReceptanceMethod receptance = ReceptanceMethod::automatic;  // the linear part (above)
 
   // Corrector (Ceres trust region on the HB residual).
   double tolerance = 1e-9;           // converged when |r| <= tolerance * (|S q_lin| + |f_nl|)
@@ -92,6 +102,8 @@ struct HarmonicSummary {
   double aft_time_s = 0.0;     // element sampling, FFTs and AFT Jacobian assembly
   double linear_time_s = 0.0;  // dynamic-stiffness factorisations and condensation
   double stability_time_s = 0.0;
+  std::string receptance;      // the receptance method used (LinearPart::method_name())
+  double linear_setup_s = 0.0;  // of linear_time_s: the one-time set-up (modes, analysis)
   bool reached_end = false;    // continuation: to_omega reached
   bool ok() const { return status == "ok"; }
   std::string brief() const;
