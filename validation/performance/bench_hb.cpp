@@ -85,13 +85,13 @@ const char* receptance_key(ReceptanceMethod m) {
 }
 
 // One curve per receptance method, side by side: points/s in CPU time (the whole
-// run, and without the one-time set-up), the set-up, and the largest difference
+// run, set-up included), the one-time set-up (wall), and the largest difference
 // of every point's coefficients from the first method's (same points expected).
 void receptance_table(const char* name, const LinearModel& model,
                       const std::vector<const Element*>& elements, HarmonicOptions o) {
   std::printf("%s: receptance methods side by side (load %.1f)\n", name, load_average());
-  std::printf("    %-11s %-36s %6s %9s %10s %12s %9s %10s\n", "receptance", "used", "points",
-              "CPU s", "points/s", "w/o set-up", "set-up s", "max diff");
+  std::printf("    %-11s %-36s %6s %9s %10s %14s %10s\n", "receptance", "used", "points",
+              "CPU s", "points/s", "set-up wall s", "max diff");
   std::vector<Eigen::MatrixXd> reference;
   for (ReceptanceMethod m : {ReceptanceMethod::sparse_lu, ReceptanceMethod::factorised,
                              ReceptanceMethod::modal, ReceptanceMethod::automatic}) {
@@ -106,15 +106,14 @@ void receptance_table(const char* name, const LinearModel& model,
     if (reference.empty()) {
       reference = coefficients;
     } else if (coefficients.size() != reference.size()) {
-      diff = -1.0;  // a different curve
+      diff = -1.0;  // a different number of points (-1): not compared
     } else {
       for (size_t i = 0; i < coefficients.size(); ++i)
         diff = std::max(diff, (coefficients[i] - reference[i]).cwiseAbs().maxCoeff() /
                                   reference[i].cwiseAbs().maxCoeff());
     }
-    std::printf("    %-11s %-36s %6ld %9.3f %10.1f %12.1f %9.3f %10.2e%s\n", receptance_key(m),
-                s.receptance.c_str(), s.points, cpu, s.points / cpu,
-                s.points / std::max(cpu - s.linear_setup_s, 1e-9), s.linear_setup_s, diff,
+    std::printf("    %-11s %-36s %6ld %9.3f %10.1f %14.3f %10.2e%s\n", receptance_key(m),
+                s.receptance.c_str(), s.points, cpu, s.points / cpu, s.linear_setup_s, diff,
                 s.ok() ? "" : "  (not ok)");
   }
 }

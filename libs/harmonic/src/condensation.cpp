@@ -145,7 +145,7 @@ bool is_symmetric(const ComplexSparse& a) {
 
 // automatic chooses modal between kDenseLimit and kModalAutoSize DOFs, with at most
 // kModalAutoBoundary boundary rows (below kDenseLimit the dense LU is as cheap).
-constexpr Index kModalAutoSize = 2000;
+constexpr Index kModalAutoSize = 600;
 constexpr Index kModalAutoBoundary = 64;
 
 }  // namespace

@@ -32,9 +32,10 @@
 //    speed dependent; Y_k = X_k when D_k is symmetric.
 //  - sparse_lu: Eigen's SparseLU analysed and factorised afresh per harmonic and
 //    speed (the method before issue 13 item 4; the benchmarks' reference).
-//  - automatic: modal where exact, for 200 < n <= 2000 DOFs and |E| <= 64
-//    boundary rows (below, the dense LU is as cheap; above, the set-up grows past
-//    seconds); factorised otherwise.
+//  - automatic: modal where exact, for 200 < n <= 600 DOFs and |E| <= 64
+//    boundary rows (below, the dense LU is as cheap; above, the O(n^3) set-up,
+//    ~1 s CPU at 1,000 DOFs, costs more than KLU on a curve of tens of points);
+//    factorised otherwise.
 // A speed at which the modal sum is singular (a harmonic exactly on an undamped
 // mode, with the damping local) is factorised instead.
 

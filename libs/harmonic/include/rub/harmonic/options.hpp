@@ -33,7 +33,7 @@ enum class HillSolver { automatic, dense, arnoldi };
 // order kept above), Eigen's SparseLU analysed and factorised afresh at every speed
 // (the method before issue 13 item 4, kept as the benchmarks' reference), or
 // automatic: modal where it is exact and cheap (speed-independent, symmetric,
-// proportional or local damping, 200 < n <= 2000 DOFs, |E| <= 64 boundary rows),
+// proportional or local damping, 200 < n <= 600 DOFs, |E| <= 64 boundary rows),
 // factorised otherwise.
 enum class ReceptanceMethod { automatic, modal, factorised, sparse_lu };
 
