@@ -205,19 +205,24 @@ TEST_CASE("modal synthesis on non-proportional damping: the error of the approxi
 
 TEST_CASE("modal on a speed-dependent structure is bad input naming the key") {
   const Case c(30, true);
-  test::SpeedDamper damper(0, 0.1, 5.0);  // non-linear: does not make the structure speed dependent
-  LinearModel model = c.model;
+  // K(W) by the square law between K0 at rest and 1.2 K0 at 10 rad/s, and a Rayleigh
+  // damping refreshed from it (beta K(W)): the linear part changes with the speed.
+  SpeedStiffness two_speeds;
+  two_speeds.k1 = 1.2 * c.model.stiffness();
+  two_speeds.omega1 = 10.0;
+  LinearModel model(c.model.mass(), c.model.stiffness(), c.model.dofs(), two_speeds);
   std::vector<const Element*> elements = c.elements;
-  // A refreshed Rayleigh damping (beta K(W)) makes the linear part speed dependent.
   auto refreshed = make_rayleigh_damping({0.0, 1e-4, "", true}, model);
   elements.push_back(refreshed.get());
   LinearStructure s(model, elements);
-  if (!s.speed_dependent()) return;  // the element library declares it otherwise: nothing to test
+  REQUIRE(s.speed_dependent());
   LinearPart lp(s, s.dofs_of({ElementRole::nonlinear}), 2, 8, 1, ReceptanceMethod::modal);
-  CHECK_THROWS_AS(lp.update(1.0, false), InputError);
+  bool refused = false;
   try {
     lp.update(1.0, false);
   } catch (const InputError& err) {
+    refused = true;
     CHECK(std::string(err.what()).find("receptance = modal") != std::string::npos);
   }
+  CHECK(refused);
 }
