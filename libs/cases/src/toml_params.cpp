@@ -252,15 +252,18 @@ void TomlParams::check_unknown() const {
 
 void TomlParams::finalize() const {
   toml::table& t = *state_->table;
-  for (const auto& [key, value] : state_->defaults) {
+  for (const auto& entry : state_->defaults) {
+    // A named reference, not a structured binding: clang 14 (Debian 12's, the fuzz build)
+    // cannot capture structured bindings in a lambda.
+    const auto& key = entry.first;
     if (t.contains(key)) continue;
     std::visit(
-        [&](const auto& x) {
+        [&t, &key](const auto& x) {
           using T = std::decay_t<decltype(x)>;
           if constexpr (std::is_same_v<T, long>) t.insert(key, static_cast<int64_t>(x));
           else t.insert(key, x);
         },
-        value);
+        entry.second);
   }
   for (const auto& [key, p] : state_->paths) t.insert_or_assign(key, p);
   for (const auto& c : state_->children) c.finalize();
