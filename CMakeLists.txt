@@ -29,7 +29,12 @@ pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)  # results.h5 (libs/cases/src/results_h5.cpp)
 
 if(RUB_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1 after the build type's -O3 (the last -O wins): the sanitizer build compiles in about half
+  # the time and ASan's reports keep their line numbers. GCC 12's flow analysis under
+  # -fsanitize=address reports -Wmaybe-uninitialized inside libstdc++'s std::variant moves (a
+  # known false positive); the Release build keeps the warning.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+                      -O1 -g -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(RUB_FUZZ)
