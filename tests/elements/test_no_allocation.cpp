@@ -116,6 +116,53 @@ TEST_CASE("tip_contact evaluate(), evaluate_sparse(), probes and contact states 
   CHECK(!tq.empty());
 }
 
+TEST_CASE("tip_contact with the broad phase active does not allocate, in and out of contact") {
+  StageSpec spec;  // 12 dynamic blades x 3 points, lean, hade, a ring with z, an ovality
+  spec.blades = 12;
+  TipContactParams prm = stage_params(spec);
+  prm.profiles.push_back(
+      {.kind = ProfileKind::segment, .angle = 1.0, .width = 0.3, .height = 1.5e-4, .taper = 0.05});
+  const TipContact e(prm);
+  std::mt19937 rng(19);
+  std::vector<unsigned char> open(static_cast<size_t>(e.contact_points()));
+  std::vector<unsigned char> in(open.size());
+  std::vector<Triplet> tq, tv;
+  tq.reserve(static_cast<size_t>(e.max_jacobian_entries()));
+  tv.reserve(static_cast<size_t>(e.max_jacobian_entries()));
+  const Index n = static_cast<Index>(e.dofs().size());
+  Eigen::VectorXd f(n), p(static_cast<Index>(e.probe_names().size()));
+  // Small motion (points skipped, a few under the segment touching), some points
+  // in contact, and far in.
+  const double pushes[] = {0.3, 1.05, 3.0};
+  for (double push : pushes) {
+    StageState st = random_state(e, spec, rng, push);
+    if (push < 1.0) st.q *= 0.3;
+    int skipped = 0, touching = 0;
+    for (int i = 0; i < 200; ++i) {
+      const Step s = step_at(1e-4 * i, 0.013 * i, 300.0);
+      skipped += e.proved_open(s, st.q, open);
+      e.contact_states(s, st.q, st.v, nullptr, in);
+      for (unsigned char c : in) touching += c;
+    }
+    INFO("push ", push, ": ", skipped, " points skipped, ", touching, " touching in 200 states");
+    if (push < 1.0) CHECK(skipped > 100 * e.contact_points());
+    if (push > 1.0 && push < 2.0) CHECK((skipped > 0 && touching > 0));
+    CHECK(touching > 0);
+    CHECK(allocations_of(e, 1000, 0.0, st.q) == 0);
+    Step s = step_at(0.0, 0.0, 300.0);
+    const long before = allocations();
+    for (int i = 0; i < 1000; ++i) {
+      s.to.theta = 0.013 * i;
+      e.evaluate_sparse(s, st.q, st.v, nullptr, f, &tq, &tv, nullptr);
+      e.probe(s, st.q, st.v, nullptr, p);
+      e.contact_states(s, st.q, st.v, nullptr, in);
+      e.step_hint(s, st.q, st.v, nullptr);
+      e.proved_open(s, st.q, open);
+    }
+    CHECK(allocations() - before == 0);
+  }
+}
+
 TEST_CASE("the other elements' evaluate() does not allocate") {
   Eigen::VectorXd q2 = Eigen::Vector2d(2e-4, 0.0);
   CHECK(allocations_of(CentrelineSnub({.clearance = 1e-4, .stiffness = 1e7, .friction = 0.1,

@@ -13,15 +13,14 @@ std::string key_of(const CasingProfileParams& p, const char* key) {
   return (p.where.empty() ? std::string("profile") : p.where) + "." + key;
 }
 
-// The height a growing profile has at time t (as CasingProfile::one()).
-double height_at(const CasingProfileParams& p, double t) {
+}  // namespace
+
+double CasingProfile::height_at(const CasingProfileParams& p, double t) {
   if (!p.has_rate) return p.height;
   const double grown = p.rate * std::max(0.0, t - p.start);
   return std::isnan(p.height) ? grown
                               : (p.rate >= 0.0 ? std::min(grown, p.height) : std::max(grown, p.height));
 }
-
-}  // namespace
 
 std::string CasingProfile::aperiodic_reason() const {
   using detail::format_number;

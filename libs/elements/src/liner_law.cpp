@@ -148,6 +148,10 @@ double LinerLaw::step_hint(const Step& step, const TipKinematics& in,
   return tracks_[p].step_hint(c.tracks[p], in.blade, step.to.omega);
 }
 
+double LinerLaw::open_below() const {
+  return tracks_.empty() ? 0.0 : TipNormalLaw::open_below();
+}
+
 std::vector<std::string> LinerLaw::point_probe_names() const {
   if (tracks_.empty()) return {"plastic_set"};
   return {"plastic_set", "cut", "track_volume"};

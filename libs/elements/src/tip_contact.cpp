@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "element_support.hpp"
@@ -193,6 +194,15 @@ TipContact::TipContact(const TipContactParams& p)
     for (const auto& n : ring_local_) most = std::max(most, count(n));
     columns += 2 * most;
   }
+  min_radius_ = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < per_blade_; ++i) {
+    const TipPointParams& pt = p.points[size_t(i)];
+    max_axial_ = std::max(max_axial_, std::abs(pt.axial));
+    min_radius_ = std::min(min_radius_, pt.radius);
+    double sum = 0.0;
+    for (int n = 0; n < tip_nodes_; ++n) sum += std::abs(weights_[size_t(i * tip_nodes_ + n)]);
+    max_weight_sum_ = std::max(max_weight_sum_, sum);
+  }
   RUB_DEMAND(columns <= detail::kTipMaxColumns);
   max_columns_ = columns;
   has_history_ = law_->initial_history(blades_, per_blade_) != nullptr;
@@ -264,7 +274,13 @@ void TipContact::contact_states(const Step& step, ConstVec q, ConstVec v,
                                 std::span<unsigned char> in_contact) const {
   const detail::TipAngles a(step);
   detail::TipWork w;
+  detail::TipScreen s;
+  screen(step, q, &s);
   for (int i = 0; i < contact_points(); ++i) {
+    if (clear(s, a, q, i)) {
+      in_contact[size_t(i)] = 0;
+      continue;
+    }
     point(step, a, q, v, committed, nullptr, i, false, &w);
     in_contact[size_t(i)] = w.load.contact ? 1 : 0;
   }
@@ -275,7 +291,10 @@ double TipContact::step_hint(const Step& step, ConstVec q, ConstVec v,
   const detail::TipAngles a(step);
   detail::TipWork w;
   double hint = std::numeric_limits<double>::infinity();
+  detail::TipScreen s;
+  screen(step, q, &s);
   for (int i = 0; i < contact_points(); ++i) {
+    if (clear(s, a, q, i)) continue;  // proved open: the law has no wish (open_below())
     point(step, a, q, v, committed, nullptr, i, false, &w);
     hint = std::min(hint, law_->step_hint(step, w.kin, committed));
   }

@@ -257,8 +257,11 @@ Status TipContact::accumulate(const Step& step, ConstVec q, ConstVec v, const Hi
   if (trial && committed && has_history_) law_->begin_trial(*committed, trial);
   const TipAngles ang(step);
   TipWork w;
+  detail::TipScreen screened;
+  screen(step, q, &screened);
   want_v = want_v && friction_.sense == FrictionSense::sliding;
   for (int i = 0; i < contact_points(); ++i) {
+    if (clear(screened, ang, q, i)) continue;  // proved open: no load, nothing written
     const Status s = point(step, ang, q, v, committed, trial, i, want_q || want_v, &w);
     if (s != Status::ok) return s;
     if (!w.active) continue;

@@ -22,6 +22,27 @@ struct TipAngles {
   double theta, c, s;
 };
 
+// The broad phase of one evaluation (tip_contact_screen.cpp): bounds of the
+// element's DOF motion, from which a point is proved open (E <= the law's
+// open_below()) without its kinematics. Fixed capacity: no allocation.
+constexpr int kTipMaxWindows = 8;  // localised profiles bounded by their angular window
+struct TipScreen {
+  bool on = false;            // false: every point is evaluated
+  double threshold = 0.0;     // the law's open_below() less a round-off margin
+  double ux = 0.0, uy = 0.0;  // in-plane rotor node displacement less the centre node's
+  double u = 0.0;             // |(ux, uy)|
+  double rotor_z = 0.0;       // |z| of the rotor node plus the centre node's
+  double tilt = 0.0;          // |(rx, ry)|
+  double casing = 0.0;        // ring: max |u_xy| + |tan alpha| max |u_z|
+  double everywhere = 0.0;    // bound of the profiles not bounded by a window (ovality, offset)
+  int windows = 0;
+  struct Window {
+    double c = 1.0, s = 0.0;  // cosine and sine of the window's centre
+    double cos_reach = -2.0;  // a point at angle phi is in reach when cos(phi - centre) >= it
+    double height = 0.0;      // the profile's largest reduction, >= 0
+  } window[kTipMaxWindows];
+};
+
 struct TipWork {
   TipKinematics kin;
   TipLoad load;

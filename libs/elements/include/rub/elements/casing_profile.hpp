@@ -57,6 +57,10 @@ class CasingProfile {
   // at a kink, a segment edge or a ramp's step, the slope of the piece phi is in).
   double reduction(double phi, double t, double* slope) const;
   bool empty() const { return profiles_.empty(); }
+  // The profiles as given (the tip-contact broad phase bounds them).
+  const std::vector<CasingProfileParams>& params() const { return profiles_; }
+  // The height (amplitude) profile p has at time t (the growth by `rate`).
+  static double height_at(const CasingProfileParams& p, double t);
   // Harmonic balance (periodicity.hpp; casing_profile_freeze.cpp): empty when no
   // profile moves in time, else the first moving one's key and why.
   std::string aperiodic_reason() const;

@@ -54,6 +54,8 @@ class PenaltyLaw final : public TipNormalLaw {
   Status evaluate(const Step& step, const TipKinematics& in, const History* committed,
                   History* trial, TipLoad* out) const override;
   std::string describe() const override { return "penalty"; }
+  // P = k max(E, 0): E <= 0 is open, and the penalty has no state.
+  double open_below() const override { return 0.0; }
   double stiffness() const { return k_; }
   double friction() const { return mu_; }
 

@@ -92,6 +92,10 @@ class LinerLaw final : public TipNormalLaw, public LinerWear {
   void point_probes(const Step& step, const TipKinematics& in, const History* committed,
                     std::span<double> values) const override;
   bool smooth() const override { return false; }
+  // Without a liner, E <= 0 is open whatever the blade state (e = E - w_tip <= 0 <=
+  // plastic set, both >= 0) and the trial keeps the committed state; a liner's
+  // cursors follow every point, so then every point is evaluated (-infinity).
+  double open_below() const override;
   std::string describe() const override;
   // A liner that is not frozen wears in time; frozen() is this law with every
   // track frozen at its initial wear (PHYSICS.md 11(g)).

@@ -36,8 +36,13 @@
 // Generalised forces (virtual work): rotor and blade tip nodes T^T F (the rotor
 // gets the force and the moments (R_p e_r + h_p e_z) x F), the casing -(F - F_w)
 // (centre node; ring nodes by the weights N). Jacobians exact, dense through
-// evaluate() and as triplets (SparseJacobian), with a cost per call that follows
-// the points in contact; evaluate() does not allocate.
+// evaluate() and as triplets (SparseJacobian); evaluate() does not allocate.
+// Broad phase (tip_contact_screen.cpp): per evaluation, bounds of the rotor, blade
+// and casing motion and of the profiles over each point's angular reach prove
+// points open (E <= the law's open_below()) before their kinematics, so the cost
+// per call follows the points in or near contact plus a few flops per point; the
+// skipped points are exactly those the full path finds open (results
+// bit-identical). A law that needs every point (a liner) turns it off.
 //
 // dofs(): rotor x, y[, z][, rx][, ry], then blade 1 tip node 1 x, y[, z], node 2, ...,
 // blade 2, ..., then the casing centre node x, y[, z] or ring node 1 x, y[, z], ....
@@ -63,6 +68,7 @@
 namespace rub {
 namespace detail {
 struct TipWork;    // per-point scratch on the caller's stack (tip_contact_work.hpp)
+struct TipScreen;  // the broad phase of one evaluation (tip_contact_work.hpp)
 struct TipAngles;  // cosine and sine of the rotor angle of a step
 }  // namespace detail
 
@@ -150,6 +156,11 @@ class TipContact : public Element,
   const TipNormalLaw& law() const { return *law_; }
   const CasingRing& ring() const { return ring_; }
 
+  // The broad phase at displacement q and step.to (tests, benchmarks): open[i] = 1
+  // where point i is proved open without its kinematics (its E <= law().open_below(),
+  // so evaluate() skips it); returns how many. Does not allocate.
+  int proved_open(const Step& step, ConstVec q, std::span<unsigned char> open) const;
+
   // One point's state at step.to, for probes and tests.
   struct PointReport {
     TipKinematics kinematics;
@@ -172,6 +183,11 @@ class TipContact : public Element,
   Status point(const Step& step, const detail::TipAngles& a, ConstVec q, ConstVec v,
                const History* committed, History* trial, int i, bool jacobians,
                detail::TipWork* w) const;
+  // The broad phase (tip_contact_screen.cpp): bounds of this evaluation's motion,
+  // then whether point i is proved open (E <= law().open_below()), so that it
+  // needs neither its kinematics nor the law.
+  void screen(const Step& step, ConstVec q, detail::TipScreen* s) const;
+  bool clear(const detail::TipScreen& s, const detail::TipAngles& a, ConstVec q, int i) const;
   template <class Add>
   Status accumulate(const Step& step, ConstVec q, ConstVec v, const History* committed,
                     Vec force, bool want_q, bool want_v, History* trial, Add&& add) const;
@@ -195,6 +211,9 @@ class TipContact : public Element,
   FrictionParams friction_;
   std::vector<std::string> law_probes_;
   int max_columns_ = 0;
+  double max_axial_ = 0.0;        // max |h_p|, m (broad phase)
+  double min_radius_ = 0.0;       // min R_p, m
+  double max_weight_sum_ = 0.0;   // max over points of sum_n |W_pn|
   bool periodic_ = true;
   std::string held_note_;  // frozen(): what was held
   std::string description_;

@@ -22,7 +22,9 @@
 // One law object serves the whole stage (N blades x P points): evaluate() is
 // called for EVERY point at every element evaluation (in contact or not, in point
 // order 0 .. N P - 1, point = k P + p), so a law with bookkeeping (the liner's
-// angle and depth at the last accepted step) sees every point move.
+// angle and depth at the last accepted step) sees every point move -- except
+// points the element proves to have E <= open_below() (a law without such
+// bookkeeping says so; those points are skipped, see open_below()).
 //
 // History: the element's History is the law's (initial_history()); the element
 // has no state of its own. The law owns its layout: per-point state (the blade
@@ -103,6 +105,14 @@ class TipNormalLaw {
   //   never on what other points wrote to `trial`.
   virtual Status evaluate(const Step& step, const TipKinematics& in, const History* committed,
                           History* trial, TipLoad* out) const = 0;
+
+  // The element's broad phase (tip_contact.hpp): an incursion b such that a point
+  // with E <= b gets TipLoad{} (open, no load), writes nothing to `trial` beyond
+  // what begin_trial() made, and has no step_hint() wish, WHATEVER its committed
+  // state and angle, so the element may skip the point without calling evaluate().
+  // -infinity (the default): every point must be evaluated (a law with per-point
+  // bookkeeping out of contact, as the liner's cursors).
+  virtual double open_below() const { return -std::numeric_limits<double>::infinity(); }
 
   // The longest next step (s) this point wants, judged after an accepted step
   // (ContactPoints::step_hint); +infinity when it has no wish.
