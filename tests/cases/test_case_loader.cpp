@@ -265,6 +265,12 @@ TEST_CASE("--set overrides any key before checking") {
   CHECK(error_of(kBase, {"element.7.clearance=1"}).find("index 7 but 'element' has 2 entries") !=
         std::string::npos);
   CHECK(error_of(kBase, {"title.x=1"}).find("'title' is a value, not a table") != std::string::npos);
+  // An index past what std::stol holds is bad input, not an uncaught std::out_of_range (fuzz_case_toml).
+  CHECK(error_of(kBase, {"element.66666666666666666666.clearance=1"})
+            .find("--set element.66666666666666666666.clearance=1: array index 66666666666666666666 is "
+                  "out of range") != std::string::npos);
+  CHECK(error_of(kBase, {"element[1234567890].clearance=1"}).find("is out of range") !=
+        std::string::npos);
 }
 
 TEST_CASE("--unset removes a key or an element before the --set options") {

@@ -41,6 +41,9 @@ std::vector<Segment> split_path(const Option& opt, const std::string& path) {
   auto push_key = [&](std::string key) {
     bool digits = !key.empty();
     for (char c : key) digits = digits && std::isdigit(static_cast<unsigned char>(c));
+    // At most 9 digits: std::stol would throw std::out_of_range past 19 (found by fuzz_case_toml),
+    // and no case holds a billion entries of anything.
+    if (digits && key.size() > 9) opt.fail("array index " + key + " is out of range");
     Segment s;
     if (digits) s.index = std::stol(key);
     else s.key = std::move(key);
