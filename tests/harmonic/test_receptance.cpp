@@ -217,12 +217,20 @@ TEST_CASE("modal on a speed-dependent structure is bad input naming the key") {
   LinearStructure s(model, elements);
   REQUIRE(s.speed_dependent());
   LinearPart lp(s, s.dofs_of({ElementRole::nonlinear}), 2, 8, 1, ReceptanceMethod::modal);
-  bool refused = false;
-  try {
-    lp.update(1.0, false);
-  } catch (const InputError& err) {
-    refused = true;
-    CHECK(std::string(err.what()).find("receptance = modal") != std::string::npos);
+  // Twice: the second update after the refusal once crashed (the object was left
+  // half-built); it must refuse again with the same message.
+  std::string first;
+  for (int call = 0; call < 2; ++call) {
+    bool refused = false;
+    try {
+      lp.update(1.0 + call, call == 1);
+    } catch (const InputError& err) {
+      refused = true;
+      const std::string what = err.what();
+      CHECK(what.find("receptance = modal") != std::string::npos);
+      if (call == 0) first = what;
+      else CHECK(what == first);
+    }
+    CHECK(refused);
   }
-  CHECK(refused);
 }

@@ -13,7 +13,8 @@
 // method before issue 13 item 4; factorised, KLU; modal; automatic) in CPU time;
 // and, as a side-by-side reference, the AFT Jacobian block by FFT of the
 // sampled Jacobian against the dense product P diag(J) T it replaces.
-// Run: OPENBLAS_NUM_THREADS=1 ./bench_hb
+// Run: OPENBLAS_NUM_THREADS=1 ./bench_hb [duffing gap chain400 chain1000 chain1000-quick aft]
+// (default: all but chain1000-quick)
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
@@ -184,9 +185,16 @@ void chain_with_tip_spring(int n, int harmonics, std::vector<StabilityMethod> st
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  // Sections to run (all by default): duffing gap chain400 chain1000 aft.
+  auto want = [argc, argv](const char* name) {
+    if (argc < 2) return std::string(name) != "chain1000-quick";
+    for (int i = 1; i < argc; ++i)
+      if (std::string(argv[i]) == name) return true;
+    return false;
+  };
   std::printf("harmonic-balance benchmark (%s)\n", harmonic_backend());
-  {
+  if (want("duffing")) {
     const LinearModel model = chain(1, 1.0, 1.0);
     auto cubic = make_cubic_spring({0, kGround, 0.1, ""});
     auto damper = make_dashpot({0, kGround, 0.05, ""});
@@ -201,7 +209,7 @@ int main() {
       report(o.stability == StabilityMethod::hill ? "Duffing, Hill stability" : "Duffing, no stability", o, s);
     }
   }
-  {
+  if (want("gap")) {
     const LinearModel model = chain(1, 1.0, 1.0);
     auto gap = make_gap_spring({0, kGround, 0.5, 4.0, ""});
     auto damper = make_dashpot({0, kGround, 0.1, ""});
@@ -246,10 +254,15 @@ int main() {
                 points.size(), disagree, worst, worst_w, shoot_s, 1e3 * shoot_s / points.size());
   }
   // 400 masses of 1/400 kg, springs 400 N/m: modes near 1.57, 4.71 rad/s, ...
-  chain_with_tip_spring(400, 7, {StabilityMethod::none});
+  if (want("chain400")) chain_with_tip_spring(400, 7, {StabilityMethod::none});
   // Issue 13 item 4: 1,000 DOFs at H = 5 with two non-linear DOFs; goal >= 200 points/s.
-  chain_with_tip_spring(1000, 5, {StabilityMethod::none, StabilityMethod::hill});
-  aft_reference(7, 32);
-  aft_reference(21, 512);
+  // "chain1000-quick": the same without the Hill curve (tens of seconds).
+  if (want("chain1000"))
+    chain_with_tip_spring(1000, 5, {StabilityMethod::none, StabilityMethod::hill});
+  if (want("chain1000-quick")) chain_with_tip_spring(1000, 5, {StabilityMethod::none});
+  if (want("aft")) {
+    aft_reference(7, 32);
+    aft_reference(21, 512);
+  }
   return 0;
 }

@@ -134,6 +134,19 @@ bool fill_block(const Solve& solve, const TSolve* tsolve, const Eigen::MatrixXcd
   return true;
 }
 
+// Some entry of v on `rows` (the only rows where v may be non-zero) is not zero.
+bool any_nonzero(const Eigen::VectorXcd& v, const std::vector<Index>& rows) {
+  for (Index r : rows)
+    if (v[r] != Complex(0.0)) return true;
+  return false;
+}
+
+std::string number(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
 // |A - A^T| <= 1e-14 |A| (max norms): exactly symmetric up to rounding.
 bool is_symmetric(const ComplexSparse& a) {
   const ComplexSparse d = a - ComplexSparse(a.transpose());
@@ -151,8 +164,10 @@ constexpr Index kModalAutoBoundary = 64;
 }  // namespace
 
 void LinearPart::resolve() {
+  // A refused method stays refused: every later update throws the same InputError
+  // (the object is left valid, never half-built).
+  if (!refusal_.empty()) throw InputError(refusal_);
   if (resolved_) return;
-  resolved_ = true;
   const auto t0 = std::chrono::steady_clock::now();
   const Index n = model_.size();
   const bool try_modal =
@@ -162,15 +177,17 @@ void LinearPart::resolve() {
   if (try_modal) {
     std::string why_not;
     modal_ = detail::ModalReceptance::build(structure_, nl_, load_rows_, &why_not);
-    if (method_ == ReceptanceMethod::modal && !modal_)
-      throw InputError("[harmonic] receptance = modal: " + why_not +
-                       "; use receptance = factorised");
+    if (method_ == ReceptanceMethod::modal && !modal_) {
+      refusal_ = "[harmonic] receptance = modal: " + why_not + "; use receptance = factorised";
+      throw InputError(refusal_);
+    }
     if (method_ == ReceptanceMethod::automatic && modal_ &&
         (!modal_->exact() || modal_->boundary_size() > kModalAutoBoundary))
       modal_.reset();
   }
   if (method_ == ReceptanceMethod::automatic)
     method_ = modal_ ? ReceptanceMethod::modal : ReceptanceMethod::factorised;
+  resolved_ = true;
   setup_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -248,8 +265,9 @@ void LinearPart::full_response(const Eigen::MatrixXcd& f, Eigen::MatrixXcd* q) c
 
 bool LinearPart::update_factorised(double omega, bool derivatives) {
   const Index n = model_.size();
-  if (n > kDenseLimit && method_ != ReceptanceMethod::sparse_lu)
-    return update_klu(omega, derivatives);
+  if (method_ != ReceptanceMethod::sparse_lu)
+    return n > kDenseLimit ? update_klu(omega, derivatives) : update_dense(omega, derivatives);
+  // sparse_lu, the reference: everything assembled and factorised afresh.
   const Index m = static_cast<Index>(nl_.size());
   const ComplexSparse kc = stiffness(omega).cast<Complex>();
   const ComplexSparse cc = damping(omega).cast<Complex>();
@@ -327,6 +345,98 @@ bool LinearPart::update_factorised(double omega, bool derivatives) {
   return true;
 }
 
+// Dense LU on D_k = K + i k w C - (k w)^2 M (n <= kDenseLimit): K, C and M are
+// kept dense while the structure is speed independent (assembled per update
+// otherwise), as is the whole block of harmonic 0 (D_0 = K, D'_0 = 0) but for
+// the load's response; a harmonic without load has z_k = 0 and no solve.
+bool LinearPart::update_dense(double omega, bool derivatives) {
+  const Index n = model_.size();
+  const Index m = static_cast<Index>(nl_.size());
+  const bool varying = structure_.speed_dependent();
+  if (!dense_ready_ || varying) {
+    kd_ = Eigen::MatrixXcd(stiffness(omega).cast<Complex>());
+    cd_ = Eigen::MatrixXcd(damping(omega).cast<Complex>());
+    md_ = Eigen::MatrixXcd(model_.mass().cast<Complex>());
+    b_ = Eigen::MatrixXcd::Zero(n, m);
+    for (Index j = 0; j < m; ++j) b_(nl_[static_cast<size_t>(j)], j) = 1.0;
+    if (dlu_.size() != static_cast<size_t>(h_ + 1)) dlu_.resize(static_cast<size_t>(h_ + 1));
+    dense_ready_ = true;
+  }
+  if (!load_amplitudes(omega, &loads_k_)) return false;
+  Eigen::MatrixXcd dkd, dcd;
+  if (derivatives) {
+    const double h = 1e-6 * std::max(std::abs(omega), 1.0);
+    if (varying) {
+      dkd = Eigen::MatrixXcd(((stiffness(omega + h) - stiffness(omega - h)) / (2.0 * h)).cast<Complex>());
+      dcd = Eigen::MatrixXcd(((damping(omega + h) - damping(omega - h)) / (2.0 * h)).cast<Complex>());
+    }
+    if (!load_amplitudes(omega + h, &pp_) || !load_amplitudes(omega - h, &pm_)) return false;
+    dp_.resize(pp_.size());
+    for (size_t k = 0; k < pp_.size(); ++k) dp_[k] = (pp_[k] - pm_[k]) / (2.0 * h);
+  }
+  const double w = omega / nu_;
+  for (int k = 0; k <= h_; ++k) {
+    const size_t kk = static_cast<size_t>(k);
+    HarmonicBlock& blk = blocks_[kk];
+    Eigen::PartialPivLU<Eigen::MatrixXcd>& lu = dlu_[kk];
+    const double kw = k * w;
+    const Complex ik(0.0, static_cast<double>(k) / nu_), ikw(0.0, kw);
+    const double dm = 2.0 * k * k * w / nu_;
+    const bool fixed = k == 0 && !varying;  // D_0 = K, D'_0 = 0
+    auto singular = [&] {
+      message_ = "the dynamic stiffness of harmonic " + std::to_string(k) + " at omega = " +
+                 number(omega) + " rad/s is singular";
+      return false;
+    };
+    if (!(fixed && static_block_ready_)) {
+      lu.compute(kd_ + ikw * cd_ - (kw * kw) * md_);
+      if (!(lu.rcond() > 1e-15)) return singular();
+      if (m > 0) {
+        blk.x = lu.solve(b_);
+        if (derivatives || fixed) y0_ = lu.transpose().solve(b_);
+      } else {
+        blk.x.resize(n, 0);
+      }
+      blk.r.resize(m, m);
+      for (Index i = 0; i < m; ++i) blk.r.row(i) = blk.x.row(nl_[static_cast<size_t>(i)]);
+      if (m > 0)
+        blk.s = Eigen::PartialPivLU<Eigen::MatrixXcd>(blk.r).inverse();
+      else
+        blk.s.resize(0, 0);
+      if (fixed) y_fixed_ = m > 0 ? y0_ : Eigen::MatrixXcd(n, 0);  // Y_0 kept with the block
+    }
+    const Eigen::MatrixXcd& y = fixed ? y_fixed_ : y0_;
+    const Eigen::VectorXcd& pk = loads_k_[kk];
+    const bool loaded = any_nonzero(pk, load_rows_);
+    if (loaded)
+      blk.z = lu.solve(pk);
+    else
+      blk.z.setZero(n);
+    blk.qlin.resize(m);
+    for (Index i = 0; i < m; ++i) blk.qlin[i] = blk.z[nl_[static_cast<size_t>(i)]];
+    if (!blk.x.allFinite() || !blk.z.allFinite() || !blk.s.allFinite()) return singular();
+    if (fixed) static_block_ready_ = true;
+    if (!derivatives) continue;
+    if (m == 0) {
+      blk.ds.resize(0, 0);
+      blk.dqlin.resize(0);
+      continue;
+    }
+    if (fixed) {
+      blk.ds.setZero(m, m);
+      blk.dqlin = y.transpose() * dp_[kk];
+      continue;
+    }
+    Eigen::MatrixXcd dd = ik * cd_ - dm * md_;
+    if (varying) dd += dkd + ikw * dcd;
+    const Eigen::MatrixXcd dr = -(y.transpose() * (dd * blk.x));
+    blk.ds = -(blk.s * dr * blk.s);
+    blk.dqlin = loaded ? Eigen::VectorXcd(y.transpose() * (dp_[kk] - dd * blk.z))
+                       : Eigen::VectorXcd(y.transpose() * dp_[kk]);
+  }
+  return true;
+}
+
 // KLU on D_k = K + i k w C - (k w)^2 M held on the union pattern of K, C and M:
 // the pattern is assembled once for a speed-independent structure (per update
 // otherwise) and each harmonic only recomputes the values.
@@ -390,41 +500,51 @@ bool LinearPart::update_klu(double omega, bool derivatives) {
     const double kw = k * w;
     const Complex ik(0.0, static_cast<double>(k) / nu_), ikw(0.0, kw);
     const double dm = 2.0 * k * k * w / nu_;
-    Complex* dv = d_.valuePtr();
-    for (Index i = 0; i < nnz; ++i) dv[i] = Complex(kv[i] - (kw * kw) * mv[i], kw * cv[i]);
     detail::KluLu& lu = *klu_[static_cast<size_t>(k)];
-    std::ostringstream where;
-    if (!lu.factorize(d_)) {
-      where << "the dynamic stiffness of harmonic " << k << " at omega = " << omega
-            << " rad/s is singular (" << lu.message() << ")";
-      message_ = where.str();
-      return false;
+    // D_0 = K does not depend on the speed of a speed-independent structure: its
+    // factorisation, X_0, R_0 and S_0 are kept from the first update (D'_0 = 0).
+    const bool keep = k == 0 && !varying && static_block_ready_;
+    if (!keep) {
+      Complex* dv = d_.valuePtr();
+      for (Index i = 0; i < nnz; ++i) dv[i] = Complex(kv[i] - (kw * kw) * mv[i], kw * cv[i]);
+      if (!lu.factorize(d_)) {
+        message_ = "the dynamic stiffness of harmonic " + std::to_string(k) + " at omega = " +
+                   number(omega) + " rad/s is singular (" + lu.message() + ")";
+        return false;
+      }
+      blk.x = b_;
+      lu.solve(&blk.x);
+      blk.r.resize(m, m);
+      for (Index i = 0; i < m; ++i) blk.r.row(i) = blk.x.row(nl_[static_cast<size_t>(i)]);
+      if (m > 0) {
+        blk.s = Eigen::PartialPivLU<Eigen::MatrixXcd>(blk.r).inverse();
+      } else {
+        blk.s.resize(0, 0);
+      }
     }
-    blk.x = b_;
-    lu.solve(&blk.x);
-    blk.z = loads_k_[static_cast<size_t>(k)];
-    lu.solve(&blk.z);
-    blk.r.resize(m, m);
-    blk.qlin.resize(m);
-    for (Index i = 0; i < m; ++i) {
-      blk.r.row(i) = blk.x.row(nl_[static_cast<size_t>(i)]);
-      blk.qlin[i] = blk.z[nl_[static_cast<size_t>(i)]];
-    }
-    if (m > 0) {
-      blk.s = Eigen::PartialPivLU<Eigen::MatrixXcd>(blk.r).inverse();
+    // z_k = D_k^{-1} P_k, zero without a load at this harmonic (most harmonics of a
+    // harmonic force): no solve then.
+    const Eigen::VectorXcd& pk = loads_k_[static_cast<size_t>(k)];
+    const bool loaded = any_nonzero(pk, load_rows_);
+    if (loaded) {
+      blk.z = pk;
+      lu.solve(&blk.z);
     } else {
-      blk.s.resize(0, 0);
+      blk.z.setZero(n);
     }
+    blk.qlin.resize(m);
+    for (Index i = 0; i < m; ++i) blk.qlin[i] = blk.z[nl_[static_cast<size_t>(i)]];
     if (!blk.x.allFinite() || !blk.z.allFinite() || !blk.s.allFinite()) {
-      where << "the dynamic stiffness of harmonic " << k << " at omega = " << omega
-            << " rad/s is singular";
-      message_ = where.str();
+      message_ = "the dynamic stiffness of harmonic " + std::to_string(k) + " at omega = " +
+                 number(omega) + " rad/s is singular";
       return false;
     }
+    if (k == 0 && !varying) static_block_ready_ = true;
     if (derivatives) {
+      const bool zero_dd = k == 0 && !varying;  // D'_0 = 0
       if (varying) {
         dd_ = dk + ik * cu_ + ikw * dc - dm * mu_;
-      } else {
+      } else if (!zero_dd) {
         Complex* ddv = dd_.valuePtr();
         for (Index i = 0; i < nnz; ++i) ddv[i] = Complex(-dm * mv[i], ik.imag() * cv[i]);
       }
@@ -434,11 +554,20 @@ bool LinearPart::update_klu(double omega, bool derivatives) {
         lu.solve(&y_, true);
       }
       const Eigen::MatrixXcd& y = symmetric_ ? blk.x : y_;
+      if (zero_dd) {
+        blk.ds.setZero(m, m);
+        blk.dqlin.noalias() = y.transpose() * dp_[static_cast<size_t>(k)];
+        continue;
+      }
       ddx_.noalias() = dd_ * blk.x;
       blk.ds.noalias() = blk.s * (y.transpose() * ddx_) * blk.s;  // -S dR S, dR = -Y^T D' X
-      ddz_.noalias() = dd_ * blk.z;
-      ddz_ = dp_[static_cast<size_t>(k)] - ddz_;
-      blk.dqlin.noalias() = y.transpose() * ddz_;
+      if (loaded) {
+        ddz_.noalias() = dd_ * blk.z;
+        ddz_ = dp_[static_cast<size_t>(k)] - ddz_;
+        blk.dqlin.noalias() = y.transpose() * ddz_;
+      } else {
+        blk.dqlin.noalias() = y.transpose() * dp_[static_cast<size_t>(k)];
+      }
     }
   }
   return true;

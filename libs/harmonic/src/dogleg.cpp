@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 namespace rub::detail {
 
@@ -15,13 +16,16 @@ std::string scientific(double x) {
   return s.str();
 }
 
-DoglegResult dogleg(DoglegProblem& problem, Eigen::VectorXd* z, int max_iterations) {
+DoglegResult dogleg(DoglegProblem& problem, Eigen::VectorXd* z, int max_iterations,
+                    int stall_window) {
   DoglegResult out;
   Eigen::VectorXd r, rt, dn, g, jg, d, zt;
   if (!problem.evaluate(*z, &r, true)) {
     out.message = "the residual cannot be evaluated at the start: " + problem.failure();
     return out;
   }
+  // |r| at the iterate after i trials (size: iterations + 1).
+  std::vector<double> norm_at{r.norm()};
   double delta = std::numeric_limits<double>::infinity();
   while (true) {
     if (problem.converged(*z, r)) {
@@ -32,6 +36,14 @@ DoglegResult dogleg(DoglegProblem& problem, Eigen::VectorXd* z, int max_iteratio
     if (out.iterations >= max_iterations) {
       out.message = "no root after " + std::to_string(out.iterations) +
                     " iterations (|r| = " + scientific(r.norm()) + ")";
+      return out;
+    }
+    if (stall_window > 0 && out.iterations >= stall_window &&
+        norm_at.back() > 0.5 * norm_at[static_cast<size_t>(out.iterations - stall_window)]) {
+      out.message = "stalled: |r| = " + scientific(norm_at.back()) + " after " +
+                    std::to_string(out.iterations) + " iterations, " +
+                    scientific(norm_at[static_cast<size_t>(out.iterations - stall_window)]) +
+                    " " + std::to_string(stall_window) + " iterations before";
       return out;
     }
     const bool newton = problem.newton_step(r, &dn) && dn.allFinite();
@@ -81,6 +93,7 @@ DoglegResult dogleg(DoglegProblem& problem, Eigen::VectorXd* z, int max_iteratio
         accepted = true;
         *z = zt;
         r = rt;
+        norm_at.push_back(r.norm());
         if (rho > 0.75 && dnorm >= 0.99 * delta)
           delta = 3.0 * dnorm;
         else if (rho < 0.25)
@@ -90,6 +103,7 @@ DoglegResult dogleg(DoglegProblem& problem, Eigen::VectorXd* z, int max_iteratio
         continue;
       }
       // Rejected: the kept Jacobian now belongs to zt, but dn, g and J g are z's.
+      norm_at.push_back(std::sqrt(r2));
       delta = 0.25 * dnorm;
       if (!(delta > 1e-15 * std::max(z->norm(), 1e-300)) || out.iterations >= max_iterations) {
         // Leave the problem's Jacobian and state at z.

@@ -10,7 +10,11 @@
 // what the linear model predicts; Delta starts unbounded (full Newton steps near
 // a root: quadratic convergence), quarters on a rejection and grows after a good
 // step that reached the boundary. Stops when the problem says converged, after
-// max_iterations trials, or when Delta falls below 1e-15 of |z| (stagnation).
+// max_iterations trials, or when Delta falls below 1e-15 of |z| (stagnation);
+// with stall_window > 0 also when |r| has not halved over the last stall_window
+// trials (a corrector crawling along a valley of |r| that holds no root near it:
+// the arclength plane of too long a continuation step past a fold, which used to
+// run to max_iterations before the step was halved; issue 13 item 4).
 
 #include <Eigen/Core>
 #include <string>
@@ -40,7 +44,8 @@ struct DoglegResult {
 };
 
 // Starts from and overwrites z.
-DoglegResult dogleg(DoglegProblem& problem, Eigen::VectorXd* z, int max_iterations);
+DoglegResult dogleg(DoglegProblem& problem, Eigen::VectorXd* z, int max_iterations,
+                    int stall_window = 0);
 
 // x in scientific notation with 4 significant digits ("2.670e+00"), for messages.
 std::string scientific(double x);

@@ -9,6 +9,9 @@
 namespace rub::detail {
 namespace {
 
+// Trials over which |r| must halve on a continuation step (dogleg.hpp).
+constexpr int kStallWindow = 10;
+
 // r(x) at fixed omega.
 class PointProblem final : public DoglegProblem {
  public:
@@ -141,7 +144,9 @@ CorrectorResult newton_arclength(HarmonicSystem& system, Eigen::VectorXd* p,
                                  double kappa, double weight, double zsize, double step,
                                  const HarmonicOptions& options) {
   ArclengthProblem problem(system, tangent, z_pred, kappa, weight, zsize, step, options);
-  return result_of(dogleg(problem, p, options.max_iterations));
+  // A continuation step whose corrector stalls is retried with half the step
+  // (continuation.cpp) rather than run to max_iterations.
+  return result_of(dogleg(problem, p, options.max_iterations, kStallWindow));
 }
 
 }  // namespace rub::detail

@@ -40,6 +40,7 @@
 // mode, with the damping local) is factorised instead.
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 #include <Eigen/SparseCore>
 #include <complex>
 #include <memory>
@@ -74,7 +75,8 @@ class LinearPart {
   // non-linear elements.
   // `method` chooses the receptance (above); modal on a structure it cannot
   // handle (speed dependent, unsymmetric, M or K not positive definite) throws
-  // InputError at the first update naming [harmonic] receptance.
+  // InputError at the first update naming [harmonic] receptance, and the same
+  // InputError at every later update (the object stays valid).
   LinearPart(const LinearStructure& structure, std::vector<Index> nonlinear_dofs, int harmonics,
              int samples, int nu, ReceptanceMethod method = ReceptanceMethod::automatic);
   ~LinearPart();
@@ -134,6 +136,7 @@ class LinearPart {
   std::string message_;
   ReceptanceMethod method_;
   bool resolved_ = false;
+  std::string refusal_;  // the InputError of a refused method, thrown again by every update
   bool factorised_blocks_ = true;  // the blocks of the last update came from a factorisation
   double setup_s_ = 0.0;
   std::unique_ptr<detail::ModalReceptance> modal_;
@@ -146,11 +149,21 @@ class LinearPart {
   std::vector<Eigen::VectorXcd> pp_, pm_, dp_;
   std::vector<double> kr_, cr_, mr_;
   bool klu_ready_ = false, symmetric_ = false;
+  // The block of harmonic 0 is speed independent on a speed-independent structure:
+  // computed at the first update and kept (but for the loads' response).
+  bool static_block_ready_ = false;
+  // Dense LU (n <= 200): K, C, M dense (kept while speed independent), the LU per
+  // harmonic (harmonic 0's kept), Y = D^{-T} B of the harmonic at hand (y0_) and
+  // of harmonic 0 (y_fixed_).
+  Eigen::MatrixXcd kd_, cd_, md_, y0_, y_fixed_;
+  std::vector<Eigen::PartialPivLU<Eigen::MatrixXcd>> dlu_;
+  bool dense_ready_ = false;
   // Chooses the method (automatic) and builds the modes on the first update.
   void resolve();
   bool update_modal(double omega, bool derivatives);
   bool update_factorised(double omega, bool derivatives);
   bool update_klu(double omega, bool derivatives);
+  bool update_dense(double omega, bool derivatives);
 };
 
 }  // namespace rub
