@@ -9,3 +9,4 @@ rub_add_test(test_tolerance_proportionality SOURCES test_tolerance_proportionali
              LIBS rub::cases TIMEOUT 300)
 target_compile_definitions(test_tolerance_proportionality PRIVATE
   RUB_PAPER_ROTOR_DIR="${PROJECT_SOURCE_DIR}/data/models/paper_rotor")
+rub_add_test(test_discontinuities SOURCES test_discontinuities.cpp LIBS rub::timedomain)

@@ -92,6 +92,7 @@ void bind_timedomain(const TomlParams& p, CasePurpose purpose, MarcherOptions* o
   o->dt_event = p.number_or("dt_event", o->dt_event);
   o->force_change = p.number_or("force_change", o->force_change);
   o->error_time = p.number_or("error_time", o->error_time);
+  o->locate_discontinuities = p.boolean_or("locate_discontinuities", o->locate_discontinuities);
   o->quiet_steps = at_least(p, "quiet_steps", p.integer_or("quiet_steps", o->quiet_steps), 1);
   o->omega_refresh = p.number_or("omega_refresh", o->omega_refresh);
   o->cache_size = at_least(p, "cache_size", p.integer_or("cache_size", o->cache_size), 1);

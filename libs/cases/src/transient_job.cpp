@@ -83,13 +83,18 @@ void write_summary(const Case& c, const MarcherSummary& s, double wall, long row
         << "  \"factorizations\": " << s.factorizations << ",\n"
         << "  \"contact_events\": " << s.contact_events << ",\n"
         << "  \"contact_events_per_point\": " << contact_counts_json(c, s) << ",\n"
+        // Located discontinuities (casing edges, table corners, schedule corners)
+        // the marcher landed a step on and restarted at.
+        << "  \"discontinuities\": " << s.discontinuities << ",\n"
         << "  \"t_end\": " << json_number(s.t_end) << ",\n"
         << "  \"duration\": " << json_number(c.duration) << ",\n"
         // The step control the run used ([timedomain] keys, defaults filled in).
         << "  \"error_control\": {\"adaptive\": " << (c.timedomain.adaptive ? "true" : "false")
         << ", \"tolerance\": " << json_number(c.timedomain.tolerance)
         << ", \"error_time\": " << json_number(c.timedomain.error_time)
-        << ", \"dt_max\": " << json_number(c.timedomain.dt_max) << "},\n"
+        << ", \"dt_max\": " << json_number(c.timedomain.dt_max)
+        << ", \"locate_discontinuities\": "
+        << (c.timedomain.locate_discontinuities ? "true" : "false") << "},\n"
         << "  \"history_rows\": " << rows << ",\n"
         << speed_fields(*c.schedule)
         << "  \"notes\": " << notes.json() << ",\n"
@@ -197,6 +202,10 @@ TransientJobResult run_transient_job(const Case& c, const TransientJobOptions& o
   running.message = "the run is in progress";
   running.t_end = marcher.time();
   RunNotes notes("rubtm", options.quiet, c.notes);
+  if (!c.timedomain.locate_discontinuities)
+    notes.add("locate_discontinuities = false: the jumps of casing profiles, tables and the "
+              "speed schedule are not located; a step across one smears it, by an amount "
+              "that depends on dt_max");
   notes.print_new(std::cerr);
   write_summary(c, running, wall_before, history.rows_written(), notes, dir);
 

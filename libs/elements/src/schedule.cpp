@@ -40,6 +40,7 @@ class LinearRamp final : public SpeedSchedule {
   }
   std::optional<SweepReference> sweep_reference() const override { return reference_; }
   bool constant() const override { return w0_ == w1_; }
+  std::vector<double> corner_times() const override { return {t0_, t1_}; }
   Instant at(double t) const override {
     const double omega = t < t0_ ? w0_ : (t < t1_ ? w0_ + a_ * (t - t0_) : w1_);
     const double omega_dot = (t >= t0_ && t < t1_) ? a_ : 0.0;
@@ -79,6 +80,7 @@ class ExponentialSweep final : public SpeedSchedule {
       : w0_(w0), r_(rate), t0_(t0), t1_(t0 + duration), w1_(w0 * std::exp(rate * duration)) {
     theta_offset_ = phase - integral(0.0);
   }
+  std::vector<double> corner_times() const override { return {t0_, t1_}; }
   Instant at(double t) const override {
     if (t < t0_) return {t, theta_offset_ + integral(t), w0_, 0.0};
     if (t < t1_) {
@@ -148,6 +150,7 @@ class TableSpeed final : public SpeedSchedule {
     theta_offset_ = phase - integral(0.0);
   }
 
+  std::vector<double> corner_times() const override { return t_; }
   Instant at(double t) const override {
     const size_t n = t_.size();
     if (t <= t_[0]) return {t, theta_offset_ + integral(t), w_[0], 0.0};

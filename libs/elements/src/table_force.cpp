@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "element_support.hpp"
+#include "rub/elements/discontinuities.hpp"
 #include "rub/elements/element_declaration.hpp"
 #include "rub/elements/periodicity.hpp"
 #include "table_file.hpp"
@@ -13,7 +14,8 @@
 namespace rub {
 namespace {
 
-class TableForce final : public Element, public HarmonicFreeze {
+class TableForce final : public Element, public HarmonicFreeze,
+                   public Discontinuities {
  public:
   explicit TableForce(const TableForceParams& p)
       : dof_(p.dof), t_(p.t), f_(p.force), description_(detail::describe_element(p.where, "table_force")) {
@@ -41,6 +43,10 @@ class TableForce final : public Element, public HarmonicFreeze {
   }
   std::unique_ptr<Element> frozen(std::optional<double>) const override { return nullptr; }
   std::string describe() const override { return description_; }
+  // The table's corners: the force's slope jumps there.
+  void discontinuities(std::vector<double>* times, std::vector<AngleMark>*) const override {
+    times->insert(times->end(), t_.begin(), t_.end());
+  }
   Status evaluate(const Step& step, ConstVec, ConstVec, const History*, Vec force, Mat* dfdq,
                   Mat* dfdv, History*) const override {
     const double t = step.to.t;

@@ -219,6 +219,14 @@ Traits TipContact::traits() const {
   return t;
 }
 
+void TipContact::discontinuities(std::vector<double>* times,
+                                 std::vector<AngleMark>* angles) const {
+  std::vector<double> edges, speeds;
+  profile_.discontinuities(times, &edges, &speeds);
+  for (const Point& p : points_)
+    for (size_t e = 0; e < edges.size(); ++e) angles->push_back({edges[e] - p.offset, speeds[e]});
+}
+
 std::unique_ptr<History> TipContact::initial_history() const {
   return law_->initial_history(blades_, per_blade_);
 }

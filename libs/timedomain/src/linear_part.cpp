@@ -231,16 +231,18 @@ void Factorization::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& out) cons
 
 const Factorization* FactorCache::get(double h, const SchemeCoefficients& c,
                                       const LinearPart& linear, Index dense_limit,
-                                      long* factorizations) {
+                                      long* factorizations, bool keep) {
   ++clock_;
   for (auto& e : entries_)
     if (e->h == h && e->generation == linear.generation()) {
       e->last_used = clock_;
       return e->ok() ? e.get() : nullptr;
     }
+  if (!keep && one_off_ && one_off_->h == h && one_off_->generation == linear.generation())
+    return one_off_->ok() ? one_off_.get() : nullptr;
   // Drop stale entries (another reference speed), then the least recently used.
   std::erase_if(entries_, [&](const auto& e) { return e->generation != linear.generation(); });
-  if (static_cast<int>(entries_.size()) >= capacity_) {
+  if (keep && static_cast<int>(entries_.size()) >= capacity_) {
     auto lru = std::min_element(entries_.begin(), entries_.end(),
                                 [](const auto& a, const auto& b) { return a->last_used < b->last_used; });
     entries_.erase(lru);
@@ -256,6 +258,10 @@ const Factorization* FactorCache::get(double h, const SchemeCoefficients& c,
   f->h = h;
   f->generation = linear.generation();
   f->last_used = clock_;
+  if (!keep) {
+    one_off_ = std::move(f);
+    return one_off_->ok() ? one_off_.get() : nullptr;
+  }
   entries_.push_back(std::move(f));
   return entries_.back()->ok() ? entries_.back().get() : nullptr;
 }

@@ -167,14 +167,20 @@ class FactorCache {
   explicit FactorCache(int capacity) : capacity_(capacity) {}
   // The factorisation of S(h) at the linear part's current reference; builds
   // it (counting one factorisation) when it is not cached. Null when S is singular.
+  // keep = false (a step off the ladder, landing on a discontinuity): built in a
+  // slot of its own, so that it never evicts the ladder's factorisations.
   const Factorization* get(double h, const SchemeCoefficients& c, const LinearPart& linear,
-                           Index dense_limit, long* factorizations);
-  void clear() { entries_.clear(); }
+                           Index dense_limit, long* factorizations, bool keep = true);
+  void clear() {
+    entries_.clear();
+    one_off_.reset();
+  }
 
  private:
   int capacity_;
   long clock_ = 0;
   std::vector<std::unique_ptr<Factorization>> entries_;
+  std::unique_ptr<Factorization> one_off_;
 };
 
 }  // namespace rub::detail

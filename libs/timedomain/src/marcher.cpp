@@ -9,10 +9,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <numbers>
 
 #include "condensed_newton.hpp"
 #include "contact_tracker.hpp"
 #include "linear_part.hpp"
+#include "rub/elements/discontinuities.hpp"
 #include "rub/model/error.hpp"
 #include "scheme.hpp"
 #include "step_controller.hpp"
@@ -76,7 +79,97 @@ struct Marcher::Impl {
                                &err_vec, &e_trial})
       x->setZero(n);
     g_c.setZero(linear->nb());
+    if (opt.locate_discontinuities) {
+      for (ElementSlot& e : slots)
+        if (const auto* d = dynamic_cast<const Discontinuities*>(e.element))
+          d->discontinuities(&jump_times, &jump_angles);
+      const std::vector<double> corners = schedule.corner_times();
+      jump_times.insert(jump_times.end(), corners.begin(), corners.end());
+      std::sort(jump_times.begin(), jump_times.end());
+      jump_times.erase(std::unique(jump_times.begin(), jump_times.end()), jump_times.end());
+    }
     set_state(0.0, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n));
+  }
+
+  // The separation kept from a located discontinuity: a landing step ends this
+  // far before it and the restart evaluates the forces this far after it (small
+  // against any step, large against the round-off of t and theta).
+  double jump_gap(double at) const { return std::max(1e-10 * opt.dt_max, 1e-13 * std::abs(at)); }
+
+  // The first discontinuity (jump_times, jump_angles met by the schedule's theta)
+  // in (from.t, to.t], later than `passed`; +infinity when none.
+  double next_jump(const Instant& from, const Instant& to) const {
+    double first = std::numeric_limits<double>::infinity();
+    const double lo = std::max(from.t, passed);
+    if (lo >= to.t) return first;
+    const auto it = std::upper_bound(jump_times.begin(), jump_times.end(), lo);
+    if (it != jump_times.end() && *it <= to.t) first = *it;
+    if (jump_angles.empty()) return first;
+    // Angle marks met in (lo, to.t]: from the instant at lo (past a mark just restarted at).
+    const Instant start = lo > from.t ? schedule.at(lo) : from;
+    constexpr double kTwoPi = 2.0 * std::numbers::pi;
+    const AngleMark* best = nullptr;
+    double best_target = 0.0, best_guess = first;
+    for (const AngleMark& m : jump_angles) {
+      const double p0 = start.theta - m.speed * start.t - m.angle;
+      const double p1 = to.theta - m.speed * to.t - m.angle;
+      const double k0 = std::floor(p0 / kTwoPi), k1 = std::floor(p1 / kTwoPi);
+      if (k0 == k1 || p1 == p0) continue;
+      const double target = kTwoPi * (p1 > p0 ? k0 + 1.0 : k0);  // theta - speed t - angle
+      const double guess = start.t + (to.t - start.t) * (target - p0) / (p1 - p0);
+      if (guess < best_guess) best = &m, best_target = target, best_guess = guess;
+    }
+    if (best) {
+      // Newton on psi(t) = theta(t) - speed t - angle - target, kept in [from.t, to.t].
+      double a = start.t, b = to.t, t = best_guess;
+      const double sign = to.theta - best->speed * to.t > start.theta - best->speed * start.t ? 1.0 : -1.0;
+      for (int i = 0; i < 60; ++i) {
+        const Instant at = schedule.at(t);
+        const double psi = at.theta - best->speed * t - best->angle - best_target;
+        if (sign * psi < 0.0) a = t; else b = t;
+        const double slope = at.omega - best->speed;
+        double next = slope != 0.0 ? t - psi / slope : 0.5 * (a + b);
+        if (!(next > a && next < b)) next = 0.5 * (a + b);
+        if (std::abs(next - t) <= 1e-15 * std::max(1.0, std::abs(t)) || b - a <= 0.0) {
+          t = next;
+          break;
+        }
+        t = next;
+      }
+      if (t > passed && t < first) first = t;
+    }
+    return first;
+  }
+
+  // Restarts the committed forces and the acceleration at a located
+  // discontinuity: the forces on its far side (evaluated at `right`) with the
+  // state q, v unchanged, M a = F - L again, as at set_state(). The step that
+  // follows then integrates the new force law from its start.
+  Status restart_at(const Instant& right, std::string* message) {
+    const Step step{right, right};
+    const auto& b = linear->b_dofs();
+    Eigen::VectorXd z(linear->nb()), vb(linear->nb());
+    for (Index i = 0; i < linear->nb(); ++i) {
+      z[i] = q[b[static_cast<size_t>(i)]];
+      vb[i] = v[b[static_cast<size_t>(i)]];
+    }
+    Status st = loads(step, p_next, message);
+    if (st == Status::ok) st = solver->evaluate_b(step, z, vb, true, 0.0, g_c, message);
+    if (st != Status::ok) return st;
+    element_forces(p_next, f_c);
+    linear->constant_force(q, v, right.omega, l_c);
+    a = mass_ldlt.solve(f_c - l_c);
+    for (ElementSlot& e : slots) {
+      if (e.kind == SlotKind::folded || e.kind == SlotKind::refreshed) continue;
+      e.f_committed = e.f;
+      e.active_committed = e.active;
+      e.peak_force = std::max(e.peak_force, e.f.lpNorm<Eigen::Infinity>());
+    }
+    contacts->judge(step);
+    contacts->commit(true);
+    controller.set_hint(contacts->step_hint(step));
+    ++restarts;
+    return Status::ok;
   }
 
   void reset_histories() {
@@ -116,6 +209,8 @@ struct Marcher::Impl {
     const Index n = model.size();
     RUB_DEMAND(q0.size() == n && v0.size() == n, "set_state: state size differs from the model");
     t = t0;
+    passed = -std::numeric_limits<double>::infinity();
+    restarts = 0;
     instant = schedule.at(t0);
     q = q0;
     v = v0;
@@ -182,6 +277,7 @@ struct Marcher::Impl {
     s.factorizations = factorizations;
     contacts->counts(&s.contact_points);
     s.contact_events = contacts->total_events();
+    s.discontinuities = restarts;
     s.t_end = t;
     s.wall_time_s = wall;
     return s;
@@ -227,6 +323,10 @@ struct Marcher::Impl {
   Eigen::VectorXd q1, v1, a1, err_vec, e_trial;  // err_vec: estimate of the last accepted step
   double peak_q = 0.0;
   double error_floor = 0.0;  // |a(t0)| / omega(t0)^2: the error weights' floor from the start
+  std::vector<double> jump_times;      // located discontinuities (sorted), s
+  std::vector<AngleMark> jump_angles;  // ... and rotor-angle marks
+  double passed = -std::numeric_limits<double>::infinity();  // restarts done up to here
+  long restarts = 0;
   long steps = 0, rejected = 0, newton = 0, factorizations = 0;
   double wall = 0.0;
   Status init_status = Status::ok;
@@ -289,8 +389,31 @@ MarcherSummary Marcher::Impl::advance_to(double t_end, const StepObserver& on_st
   const double ca_scale = coef.error;
   while (t < t_end) {
     double t_next = t_end;
-    const double h = controller.propose(t, t_end, &t_next);
-    const Step step{instant, schedule.at(t_next)};
+    double h = controller.propose(t, t_end, &t_next);
+    Step step{instant, schedule.at(t_next)};
+    // A located discontinuity inside the step: land just before it (the step
+    // then ends on its near side), restart on its far side after acceptance.
+    double jump = std::numeric_limits<double>::infinity();
+    if (!jump_times.empty() || !jump_angles.empty()) {
+      jump = next_jump(instant, step.to);
+      if (jump <= t_next) {
+        const double gap = jump_gap(jump);
+        // Already at it (a restored checkpoint), or so close that a step to it would
+        // be a sliver whose acceleration is round-off: restart here.
+        if (jump - t <= std::max(2.0 * gap, 1e-3 * h)) {
+          std::string message;
+          if (restart_at(schedule.at(jump + gap), &message) == Status::fatal)
+            return finish("element failure", message);
+          passed = jump + gap;
+          continue;
+        }
+        t_next = jump - gap;
+        h = t_next - t;
+        step.to = schedule.at(t_next);
+      } else {
+        jump = std::numeric_limits<double>::infinity();
+      }
+    }
     if (linear->needs_refresh(step.to.omega, opt.omega_refresh)) refresh(step.to.omega);
     in.h = h;
     in.step = step;
@@ -303,7 +426,8 @@ MarcherSummary Marcher::Impl::advance_to(double t_end, const StepObserver& on_st
     if (load_status == Status::retry) {
       r.outcome = detail::StepOutcome::retry;
     } else if (opt.condensed_newton) {
-      factor = cache.get(h, coef, *linear, opt.dense_limit, &factorizations);
+      // A landing step is off the ladder: its factorisation is not kept.
+      factor = cache.get(h, coef, *linear, opt.dense_limit, &factorizations, !std::isfinite(jump));
       if (factor) {
         r = solver->solve_condensed(in, *factor);
       } else {
@@ -380,6 +504,13 @@ MarcherSummary Marcher::Impl::advance_to(double t_end, const StepObserver& on_st
     const Instant from = instant;
     accept(step, t_next, quiet, q1, v1, a1, factor, in);
     if (on_step) on_step(MarchPoint{from, &q_prev, &v_prev, &a_prev}, MarchPoint{instant, &q, &v, &a});
+    if (std::isfinite(jump)) {
+      const double gap = jump_gap(jump);
+      std::string message;
+      if (restart_at(schedule.at(jump + gap), &message) == Status::fatal)
+        return finish("element failure", message + " at t = " + seconds(jump));
+      passed = jump + gap;
+    }
     if (stop && stop->load()) return finish("interrupted", "stopped at t = " + seconds(t));
   }
   return finish("ok", "");

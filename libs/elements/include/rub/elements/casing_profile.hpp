@@ -67,6 +67,13 @@ class CasingProfile {
   // The profiles held at their state at time t (s): angles turned by
   // angular_speed t, heights grown to their value at t, offsets moved; constant in time.
   CasingProfile frozen_at(double t) const;
+  // The profile's jumps in the stationary frame (discontinuities.hpp): the casing
+  // angles (moving at angular_speed) where the reduction jumps -- a segment's edges
+  // without taper, a ramp's vertical fall (fall = 0) -- appended to *angles, and
+  // the times where a growing height starts or stops (start, start + height/rate)
+  // to *times. Kinks within a profile (a ramp's foot) are not marked.
+  void discontinuities(std::vector<double>* times, std::vector<double>* angles,
+                       std::vector<double>* speeds) const;
 
  private:
   static double one(const CasingProfileParams& p, double phi, double t, double* slope);

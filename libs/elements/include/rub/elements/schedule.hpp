@@ -60,6 +60,9 @@ class SpeedSchedule {
   virtual std::optional<SweepReference> sweep_reference() const { return std::nullopt; }
   // The speed is the same at every t (harmonic balance needs it without a speed range).
   virtual bool constant() const { return false; }
+  // Times where dOmega/dt jumps (a ramp's or sweep's start and end, a table's
+  // knots; discontinuities.hpp): the marcher lands a step on each. Empty: none.
+  virtual std::vector<double> corner_times() const { return {}; }
 };
 
 // Builds the schedule of a [speed] table (schedule = constant | ramp | sweep | table).

@@ -1,7 +1,7 @@
 #pragma once
 // Table force, an external load p(t) (DESIGN.md element 3; traits().state_independent):
 // force(t) on one DOF, linear interpolation in a (t, force) table, held at the
-// end values outside it; times `scale`.
+// end values outside it; times `scale`. Its corners are Discontinuities (times).
 
 #include <filesystem>
 #include <memory>

@@ -60,6 +60,7 @@
 #include "rub/elements/casing_ring.hpp"
 #include "rub/elements/contact_kernel.hpp"
 #include "rub/elements/contact_points.hpp"
+#include "rub/elements/discontinuities.hpp"
 #include "rub/elements/element.hpp"
 #include "rub/elements/periodicity.hpp"
 #include "rub/elements/sparse_jacobian.hpp"
@@ -116,7 +117,8 @@ struct TipContactParams {
 class TipContact : public Element,
                    public SparseJacobian,
                    public ContactPoints,
-                   public HarmonicFreeze {
+                   public HarmonicFreeze,
+                   public Discontinuities {
  public:
   static constexpr int kMaxTipNodes = 8;
 
@@ -143,6 +145,10 @@ class TipContact : public Element,
                       std::span<unsigned char> in_contact) const override;
   double step_hint(const Step& step, ConstVec q, ConstVec v,
                    const History* committed) const override;
+  // The profile's jumps (CasingProfile::discontinuities) met by every point:
+  // theta = edge - the point's offset beta_k + dphi_p.
+  void discontinuities(std::vector<double>* times,
+                       std::vector<AngleMark>* angles) const override;
 
   // Harmonic balance (periodicity.hpp): a casing profile that moves in time or a
   // liner that wears makes the stage aperiodic; frozen() holds the profiles at t

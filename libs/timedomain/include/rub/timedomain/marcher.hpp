@@ -86,6 +86,13 @@ struct MarcherOptions {
   // 0: error per step (the step follows h^3 ~ tolerance and the global error
   // tolerance^(2/3), until dt_max caps the step).
   double error_time = 0.1;   // s
+  // Discontinuities in time (issue 16 item 6): the times and rotor angles that
+  // elements (the Discontinuities capability: casing profiles' sharp edges, table
+  // corners) and the schedule (corner_times: a ramp's ends) report; a step that
+  // would cross one ends just before it, and the forces and acceleration restart
+  // on its far side, so that the result does not depend on where the ladder's
+  // steps fall. false: the jumps are left to the event rules below (tests).
+  bool locate_discontinuities = true;
   double dt_event = 0.0;     // s: a step in which a contact point opens or closes must
                              // be <= dt_event (0: dt_max / 8)
   double force_change = 0.5;  // within a step > dt_event a non-smooth element's force may
@@ -118,6 +125,7 @@ struct MarcherSummary {
   // element with the ContactPoints capability (a blade of an annular snub), one
   // point per other non-smooth element. contact_events is their sum.
   long contact_events = 0;
+  long discontinuities = 0;  // located discontinuities the marcher restarted at
   std::vector<ContactCount> contact_points;
   double t_end = 0.0;
   double wall_time_s = 0.0;

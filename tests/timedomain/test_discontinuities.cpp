@@ -1,0 +1,131 @@
+// Discontinuities in time are located (issue 16 item 6): the marcher lands a step
+// on each jump that elements (rub/elements/discontinuities.hpp) and the schedule
+// (SpeedSchedule::corner_times) report, and restarts the forces on its far side,
+// so that the result across a jump does not depend on dt_max.
+//
+// Cases: (1) a rotor whirling against a casing whose ramp falls vertically (a
+// blade in contact on the ramp drops to the casing's nominal radius at once: the
+// normal force jumps at a rotor angle); (2) an unbalanced rotor whose
+// speed ramp starts at t = 12.345 ms (the unbalance force's omega_dot term jumps
+// there, a time mark). Each runs at several dt_max with the same tolerance; the
+// end states must agree to a stated fraction of the peak, and the same check is
+// run without the location (locate_discontinuities = false) and must fail there.
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "marcher_fixtures.hpp"
+#include "rub/elements/annular_snub.hpp"
+#include "rub/elements/unbalance.hpp"
+
+using namespace rub;
+using namespace rub::test;
+using std::numbers::pi;
+
+namespace {
+
+struct Run {
+  Eigen::VectorXd q;
+  double peak = 0.0;
+  MarcherSummary summary;
+};
+
+Run march(const LinearModel& model, const std::vector<const Element*>& elements,
+          const SpeedSchedule& schedule, double dt_max, bool locate, double t_end,
+          const Eigen::VectorXd& q0, const Eigen::VectorXd& v0, double tolerance = 1e-6,
+          double error_time = 0.1) {
+  MarcherOptions o;
+  o.tolerance = tolerance;
+  o.error_time = error_time;
+  o.dt_max = dt_max;
+  o.locate_discontinuities = locate;
+  Marcher m(model, elements, schedule, o);
+  m.set_state(0.0, q0, v0);
+  Run r;
+  r.summary = m.advance_to(t_end, [&](const MarchPoint&, const MarchPoint& to) {
+    r.peak = std::max(r.peak, to.q->head(2).norm());
+  });
+  r.q = m.q();
+  return r;
+}
+
+double difference(const Run& a, const Run& b) { return (a.q - b.q).head(2).norm() / b.peak; }
+
+}  // namespace
+
+TEST_CASE("a casing ramp's vertical fall: the result does not depend on dt_max") {
+  // A rotor (10 kg, 4e6 N/m: 100 Hz) whirling at its natural frequency with the
+  // rotor speed, so that its one blade stays in contact (penetration 3e-5 m at
+  // 2e6 N/m) and rides up a ramp of 2e-5 m that falls back at once at 0.5 rad,
+  // met at t = 0.79 ms: the normal force drops from 100 N to 60 N within no time.
+  // The jump is one the step control cannot see: no contact point opens or closes
+  // (dt_event), the force changes by 40 % of its peak (force_change 0.5), and the
+  // error per step (error_time = 0) at tolerance 1e-3 keeps the step at dt_max
+  // (no rejection). Without location the step straddling the fall integrates a
+  // force that is neither side's, by an amount that depends on where the fall
+  // lands in it, i.e. on dt_max; with location the only dependence is the
+  // integration error, O(dt_max^2) (2.4e-5 here).
+  const LinearModel model =
+      make_model(Eigen::Matrix2d::Identity() * 10.0, Eigen::Matrix2d::Identity() * 4.0e6);
+  CasingProfileParams ramp{.kind = ProfileKind::ramp, .angle = -0.5, .width = 1.0,
+                           .height = 2e-5, .fall = 0.0};
+  const AnnularSnub snub(AnnularSnubParams{
+      .blades = 1, .stiffness = 2e6, .clearance = 1e-4, .friction = 0.0, .profiles = {ramp}});
+  const auto schedule = constant_speed(632.0);
+  const Eigen::VectorXd q0 = Eigen::Vector2d(1.3e-4, 0.0);
+  const Eigen::VectorXd v0 = Eigen::Vector2d(0.0, 1.3e-4 * 632.0);
+  const double t_end = 2.5e-3;  // the fall and 1.7 ms past it
+  auto run = [&](double dt_max, bool locate) {
+    Run r = march(model, {&snub}, *schedule, dt_max, locate, t_end, q0, v0, 1e-3, 0.0);
+    INFO(r.summary.brief());
+    REQUIRE(r.summary.ok());
+    CHECK(r.summary.contact_events == 0);
+    CHECK(r.summary.rejected_steps == 0);
+    CHECK(r.summary.discontinuities == (locate ? 1 : 0));
+    return r;
+  };
+  // The end state at four dt_max (the fall at four places in its step) against
+  // dt_max = 5e-6; the check: every difference below 1e-4 of the peak.
+  constexpr double kTolerance = 1e-4;
+  const Run fine = run(5e-6, true), fine_off = run(5e-6, false);
+  double located = 0.0, smeared = 0.0;
+  for (double dt_max : {2e-5, 1.6e-5, 1.26e-5, 1e-5}) {
+    located = std::max(located, difference(run(dt_max, true), fine));
+    smeared = std::max(smeared, difference(run(dt_max, false), fine_off));
+  }
+  MESSAGE("ramp fall: end states at dt_max 2e-5 .. 1e-5 against 5e-6 differ by at most "
+          << located << " of the peak located, " << smeared << " not located");
+  CHECK(located < kTolerance);
+  CHECK_FALSE(smeared < kTolerance);  // the same check fails without the location
+}
+
+TEST_CASE("a speed ramp's start: the unbalance force's jump is located in time") {
+  const LinearModel model =
+      make_model(Eigen::Matrix2d::Identity() * 10.0, Eigen::Matrix2d::Identity() * 4.0e6);
+  const auto unbalance = make_unbalance({.dof_x = 0, .dof_y = 1, .me = 1e-3});
+  // 100 -> 400 rad/s in 20 ms from t = 12.345 ms: dOmega/dt jumps to 1.5e4 rad/s^2.
+  const auto schedule = ramp_speed(100.0, 400.0, 0.02, 0.012345);
+  const Eigen::VectorXd zero = Eigen::Vector2d::Zero();
+  auto run = [&](double dt_max, bool locate) {
+    Run r = march(model, {unbalance.get()}, *schedule, dt_max, locate, 0.04, zero, zero);
+    INFO(r.summary.brief());
+    REQUIRE(r.summary.ok());
+    return r;
+  };
+  const Run coarse = run(2e-4, true), fine = run(5e-5, true);
+  const Run coarse_off = run(2e-4, false), fine_off = run(5e-5, false);
+  const double located = difference(coarse, fine), smeared = difference(coarse_off, fine_off);
+  MESSAGE("speed ramp: end states at dt_max 2e-4 and 5e-5 differ by "
+          << located << " of the peak located (" << coarse.summary.discontinuities
+          << " restarts), " << smeared << " not located");
+  CHECK(coarse.summary.discontinuities == 2);  // the ramp's start and end
+  // The check: the end states at dt_max 2e-4 and 5e-5 (tolerance 1e-6 per unit
+  // step) agree to 5e-9 of the peak; it fails without the location.
+  constexpr double kTolerance = 5e-9;
+  CHECK(located < kTolerance);
+  CHECK_FALSE(smeared < kTolerance);
+}
+
