@@ -206,3 +206,35 @@ TEST_CASE("sparse Jacobians: the marcher asks a SparseJacobian element for tripl
     CHECK(history_difference(h[0].q, h[1].q) <= 1e-12);
   }
 }
+
+TEST_CASE("condensed Newton: the full sparse tangent (many touched DOFs) gives the dense solve's steps") {
+  // condensed_sparse_above = 0 takes the sparse tangent (S - (1-af) B G B^T) X = -S B r at
+  // every correction; the default (120) keeps this 16-node ring on the dense condensed
+  // solve. Same Newton corrections up to round-off: same steps, iterations, history.
+  const RingFixture ring;
+  const LinearModel model = ring.model();
+  const AnnularSnub snub(snub_params(ring));
+  auto unbalance = make_unbalance({.dof_x = 0, .dof_y = 1, .me = 2e-3});
+  const std::vector<const Element*> elements{unbalance.get(), &snub};
+  const auto schedule = constant_speed(2.0 * pi * 20.0);
+  auto sparse_vs_dense = [&](MarcherOptions o, double duration) {
+    o.condensed_sparse_above = 0;
+    const Trace s = march(model, snub, elements, *schedule, o, duration);
+    o.condensed_sparse_above = -1;
+    const Trace d = march(model, snub, elements, *schedule, o, duration);
+    check_same(s, d);
+  };
+  SUBCASE("adaptive steps") {
+    MarcherOptions o;
+    o.tolerance = 1e-6;
+    o.dt_max = 1e-4;
+    o.newton_tolerance = 1e-12;
+    sparse_vs_dense(o, 0.06);
+  }
+  SUBCASE("fixed steps, each scheme") {
+    for (Scheme sc : kSchemes) {
+      CAPTURE(int(sc));
+      sparse_vs_dense(fixed(sc, 2.5e-5), 0.03);
+    }
+  }
+}

@@ -20,15 +20,24 @@
 // the rest (the linear part: factorisations, condensation, recovery; Newton and
 // step control). The points in contact are counted after every accepted step
 // (mean and largest), outside the timed figures.
-// Prints a table and the ratios 120 / 12 blades and 240 / 24 nodes side by side.
-// Never asserts timings; exits 1 only when a run fails or the operating points do
-// not give the contacts they are meant to (none / a few / all).
+// Every configuration runs twice in one process, side by side: the reference (the
+// stage's broad phase off -- the same law behind a forwarder keeping the default
+// open_below() -- and the condensed Newton's dense solve at any number of touched
+// DOFs: session 4's code paths) and the current code (broad phase on, the default
+// sparse threshold); with every point in contact also the sparse tangent forced
+// (condensed_sparse_above = 0), which with the reference's dense figures measures
+// where the sparse path pays (the default threshold).
+// Prints a table and the ratios current / reference, 120 / 12 blades and 240 / 24
+// nodes. Never asserts timings; exits 1 only when a run fails, the operating points
+// do not give the contacts they are meant to (none / a few / all), or the variants
+// of a configuration disagree on the steps taken (they solve the same equations).
 // Usage: bench_marcher_blades [revolutions]   (measured, default 1, after a quarter revolution)
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -103,6 +112,27 @@ class TimedStage final : public Element, public SparseJacobian, public ContactPo
   mutable long calls_ = 0;
 };
 
+// The same law with the broad phase off (TipNormalLaw's default open_below()).
+class EveryPoint final : public TipNormalLaw {
+ public:
+  explicit EveryPoint(std::shared_ptr<const TipNormalLaw> law) : law_(std::move(law)) {}
+  Status evaluate(const Step& step, const TipKinematics& in, const History* committed,
+                  History* trial, TipLoad* out) const override {
+    return law_->evaluate(step, in, committed, trial, out);
+  }
+  std::string describe() const override { return law_->describe(); }
+
+ private:
+  std::shared_ptr<const TipNormalLaw> law_;
+};
+
+// What runs: the reference (session 4's paths), the current code, and the current
+// code with the sparse tangent forced.
+enum class Variant { reference, current, sparse };
+const char* name(Variant v) {
+  return v == Variant::reference ? "ref" : v == Variant::current ? "now" : "sparse";
+}
+
 enum class Contact { none, few, all };
 const char* name(Contact c) { return c == Contact::none ? "none" : c == Contact::few ? "few" : "all"; }
 
@@ -115,7 +145,8 @@ struct Case {
 constexpr double kClearance = 5e-4;  // m
 constexpr double kRadius = 0.35;     // m, the tip radius of every point
 
-Case make_case(const LinearModel& model, int blades, int ring_nodes, Contact contact) {
+Case make_case(const LinearModel& model, int blades, int ring_nodes, Contact contact,
+               bool broad_phase) {
   Case c;
   const auto row = [&model](const std::string& l) { return bench::dof_row(model, l); };
   c.owned.push_back(make_rayleigh_damping({.alpha = 2.0, .beta = 2.0e-5}, model));
@@ -143,6 +174,7 @@ Case make_case(const LinearModel& model, int blades, int ring_nodes, Contact con
     p.ring_angles.push_back(2 * pi * i / ring_nodes);
   }
   p.law = std::make_shared<PenaltyLaw>(2e6, 0.1);
+  if (!broad_phase) p.law = std::make_shared<EveryPoint>(p.law);
   p.friction.slip_velocity = 0.01;
   p.where = "bench_marcher_blades";
   auto stage = std::make_unique<TimedStage>(std::make_unique<TipContact>(p));
@@ -155,6 +187,7 @@ Case make_case(const LinearModel& model, int blades, int ring_nodes, Contact con
 struct Figures {
   int blades = 0, nodes = 0, points = 0;
   Contact contact = Contact::none;
+  Variant variant = Variant::reference;
   long dofs = 0, steps = 0, rejected = 0, newton = 0, factorisations = 0, events = 0;
   double mean_in_contact = 0.0;
   int max_in_contact = 0;
@@ -165,10 +198,10 @@ struct Figures {
   double rest_us() const { return per_step_us() - element_us(); }
 };
 
-Figures measure(const LinearModel& paper, int blades, int nodes, Contact contact, double omega,
-                double warmup, double duration) {
+Figures measure(const LinearModel& paper, int blades, int nodes, Contact contact, Variant variant,
+                double omega, double warmup, double duration) {
   const LinearModel model = bench::rotor_with_ring(paper, nodes);
-  const Case c = make_case(model, blades, nodes, contact);
+  const Case c = make_case(model, blades, nodes, contact, variant != Variant::reference);
   const auto schedule = constant_speed(omega);
   MarcherOptions o;
   o.scheme = Scheme::generalized_alpha;
@@ -179,6 +212,9 @@ Figures measure(const LinearModel& paper, int blades, int nodes, Contact contact
   o.dt_event = 5e-5;
   o.dt_min = 1e-9;
   o.newton_tolerance = 1e-8;
+  o.condensed_sparse_above = variant == Variant::reference ? std::numeric_limits<Index>::max()
+                             : variant == Variant::sparse  ? 0
+                                                           : -1;
   Marcher marcher(model, c.all, *schedule, o);
   marcher.set_state(0.0, Eigen::VectorXd::Zero(model.size()), Eigen::VectorXd::Zero(model.size()));
 
@@ -212,6 +248,7 @@ Figures measure(const LinearModel& paper, int blades, int nodes, Contact contact
   s.contact_events -= w.contact_events;
   if (!w.ok()) s = w;
   f.blades = blades, f.nodes = nodes, f.points = tip.contact_points(), f.contact = contact;
+  f.variant = variant;
   f.dofs = long(model.size()), f.steps = s.steps, f.rejected = s.rejected_steps;
   f.newton = s.newton_iterations, f.factorisations = s.factorizations, f.events = s.contact_events;
   f.mean_in_contact = samples ? double(sum) / double(samples) : 0.0;
@@ -239,63 +276,88 @@ int main(int argc, char** argv) {
               "options: generalised-alpha rho_inf 0.8, tolerance 1e-3 (floor 1e-5 m), dt_max "
               "2e-4 s, dt_event 5e-5 s\n",
               duration, revolutions);
-  std::printf("%6s %5s %5s %7s %10s %6s %7s %5s %6s %7s %9s %9s %9s %6s\n", "blades", "ring",
-              "DOFs", "contact", "in (mean)", "(max)", "steps", "rej", "Newton", "events",
-              "us/step", "element", "rest", "elem%");
+  std::printf("%6s %5s %5s %7s %6s %10s %6s %7s %5s %6s %7s %9s %9s %9s %6s\n", "blades",
+              "ring", "DOFs", "contact", "run", "in (mean)", "(max)", "steps", "rej", "Newton",
+              "events", "us/step", "element", "rest", "elem%");
   std::vector<Figures> all;
   bool ok = true;
   for (int nodes : {24, 240})
     for (int blades : {12, 120})
-      for (Contact contact : {Contact::none, Contact::few, Contact::all}) {
-        const Figures f = measure(paper, blades, nodes, contact, omega, warmup, duration);
-        std::printf("%6d %5d %5ld %7s %10.2f %6d %7ld %5ld %6.2f %7ld %9.1f %9.1f %9.1f %5.0f%%\n",
-                    f.blades, f.nodes, f.dofs, name(f.contact), f.mean_in_contact,
-                    f.max_in_contact, f.steps, f.rejected,
-                    f.steps ? double(f.newton) / double(f.steps) : 0.0, f.events, f.per_step_us(),
-                    f.element_us(), f.rest_us(), 100.0 * f.element_s / f.cpu_s);
-        std::fflush(stdout);
-        const bool contacts_as_meant =
-            f.contact == Contact::none   ? f.max_in_contact == 0
-            : f.contact == Contact::few  ? f.max_in_contact > 0 && f.max_in_contact <= 6
-                                         : f.max_in_contact == f.points;
-        if (!contacts_as_meant)
-          std::printf("    the %s operating point did not give the contacts meant\n",
-                      name(f.contact));
-        ok = ok && f.ok && contacts_as_meant;
-        all.push_back(f);
-      }
-  const auto find = [&all](int blades, int nodes, Contact c) -> const Figures& {
+      for (Contact contact : {Contact::none, Contact::few, Contact::all})
+        for (Variant variant : {Variant::reference, Variant::current, Variant::sparse}) {
+          if (variant == Variant::sparse && contact != Contact::all) continue;
+          const Figures f =
+              measure(paper, blades, nodes, contact, variant, omega, warmup, duration);
+          std::printf(
+              "%6d %5d %5ld %7s %6s %10.2f %6d %7ld %5ld %6.2f %7ld %9.1f %9.1f %9.1f %5.0f%%\n",
+              f.blades, f.nodes, f.dofs, name(f.contact), name(f.variant), f.mean_in_contact,
+              f.max_in_contact, f.steps, f.rejected,
+              f.steps ? double(f.newton) / double(f.steps) : 0.0, f.events, f.per_step_us(),
+              f.element_us(), f.rest_us(), 100.0 * f.element_s / f.cpu_s);
+          std::fflush(stdout);
+          const bool contacts_as_meant =
+              f.contact == Contact::none   ? f.max_in_contact == 0
+              : f.contact == Contact::few  ? f.max_in_contact > 0 && f.max_in_contact <= 6
+                                           : f.max_in_contact == f.points;
+          if (!contacts_as_meant)
+            std::printf("    the %s operating point did not give the contacts meant\n",
+                        name(f.contact));
+          // The broad phase is exact: with a few or no contacts (the dense solve in
+          // both) the current code takes the reference's steps; with all in contact
+          // the sparse tangent's round-off may move a step.
+          const bool same = variant != Variant::current || contact == Contact::all ||
+                            all.back().steps == f.steps;
+          if (!same) std::printf("    the variants took different steps\n");
+          ok = ok && f.ok && contacts_as_meant && same;
+          all.push_back(f);
+        }
+  const auto find = [&all](int blades, int nodes, Contact c, Variant v) -> const Figures& {
     for (const Figures& f : all)
-      if (f.blades == blades && f.nodes == nodes && f.contact == c) return f;
+      if (f.blades == blades && f.nodes == nodes && f.contact == c && f.variant == v) return f;
     std::exit(1);
   };
+  const auto ratio3 = [](const Figures& a, const Figures& b) {
+    std::printf("   %6.2f / %5.2f / %5.2f", a.per_step_us() / b.per_step_us(),
+                a.element_us() / b.element_us(), a.rest_us() / b.rest_us());
+  };
   std::printf("\nratios of the cost per step (total / element / rest), side by side:\n");
-  std::printf("%-30s %22s %22s %22s\n", "", "none", "few", "all");
-  for (int nodes : {24, 240}) {
-    std::printf("120 / 12 blades, %3d-node ring ", nodes);
-    for (Contact c : {Contact::none, Contact::few, Contact::all}) {
-      const Figures &a = find(120, nodes, c), &b = find(12, nodes, c);
-      std::printf("   %6.2f / %5.2f / %5.2f", a.per_step_us() / b.per_step_us(),
-                  a.element_us() / b.element_us(), a.rest_us() / b.rest_us());
+  std::printf("%-36s %22s %22s %22s\n", "", "none", "few", "all");
+  for (int nodes : {24, 240})
+    for (int blades : {12, 120}) {
+      std::printf("now / ref, %3d blades, %3d-node ring  ", blades, nodes);
+      for (Contact c : {Contact::none, Contact::few, Contact::all})
+        ratio3(find(blades, nodes, c, Variant::current), find(blades, nodes, c, Variant::reference));
+      std::printf("\n");
     }
-    std::printf("\n");
-  }
-  for (int blades : {12, 120}) {
-    std::printf("240 / 24 nodes, %3d blades      ", blades);
-    for (Contact c : {Contact::none, Contact::few, Contact::all}) {
-      const Figures &a = find(blades, 240, c), &b = find(blades, 24, c);
-      std::printf("   %6.2f / %5.2f / %5.2f", a.per_step_us() / b.per_step_us(),
-                  a.element_us() / b.element_us(), a.rest_us() / b.rest_us());
+  for (Variant v : {Variant::reference, Variant::current})
+    for (int nodes : {24, 240}) {
+      std::printf("%-3s 120 / 12 blades, %3d-node ring  ", name(v), nodes);
+      for (Contact c : {Contact::none, Contact::few, Contact::all})
+        ratio3(find(120, nodes, c, v), find(12, nodes, c, v));
+      std::printf("\n");
     }
-    std::printf("\n");
-  }
+  for (Variant v : {Variant::reference, Variant::current})
+    for (int blades : {12, 120}) {
+      std::printf("%-3s 240 / 24 nodes, %3d blades       ", name(v), blades);
+      for (Contact c : {Contact::none, Contact::few, Contact::all})
+        ratio3(find(blades, 240, c, v), find(blades, 24, c, v));
+      std::printf("\n");
+    }
+  std::printf("all in contact, sparse tangent / dense condensed solve (total / element / rest):\n");
+  for (int nodes : {24, 240})
+    for (int blades : {12, 120}) {
+      std::printf("    %3d blades, %3d-node ring         ", blades, nodes);
+      ratio3(find(blades, nodes, Contact::all, Variant::sparse),
+             find(blades, nodes, Contact::all, Variant::reference));
+      std::printf("\n");
+    }
   std::printf("factorisations in the measured stretch:");
   for (const Figures& f : all) std::printf(" %ld", f.factorisations);
   std::printf(" (rows of the table in order)\n");
-  std::printf("element time per point in contact and step (all in contact): ");
+  std::printf("element time per point in contact and step (all in contact, now): ");
   for (int nodes : {24, 240})
     for (int blades : {12, 120}) {
-      const Figures& f = find(blades, nodes, Contact::all);
+      const Figures& f = find(blades, nodes, Contact::all, Variant::current);
       const double per_eval = f.element_s / double(std::max(f.newton + f.steps, 1L));
       std::printf(" %d/%d %.0f ns", blades, nodes, 1e9 * per_eval / f.mean_in_contact);
     }

@@ -182,6 +182,10 @@ bool StepSolver::condensed_correction(const StepInput& in, const Factorization& 
     dz_ = -r_;
     return true;
   }
+  if (na > in.sparse_above) {
+    for (Index zi : active_) apos_[static_cast<size_t>(zi)] = -1;
+    return sparse_correction(in, s);
+  }
   auto gaa = gaa_.topLeftCorner(na, na);
   gaa.setZero();
   for (ElementSlot& e : slots_) {
@@ -221,6 +225,45 @@ bool StepSolver::condensed_correction(const StepInput& in, const Factorization& 
   dz_ = -r_;
   for (Index k = 0; k < na; ++k) dz_ += (w * u[k]) * wb.col(active_[static_cast<size_t>(k)]);
   for (Index zi : active_) apos_[static_cast<size_t>(zi)] = -1;
+  return dz_.allFinite();
+}
+
+bool StepSolver::sparse_correction(const StepInput& in, const Factorization& s) {
+  const double w = 1.0 - in.c.af;
+  const auto& b = linear_.b_dofs();
+  if (s.h != s_h_ || s.generation != s_generation_) {
+    // The matrix the factorisation holds (FactorCache::get's coefficients).
+    const SchemeCoefficients& c = in.c;
+    s_matrix_ = linear_.effective((1.0 - c.am) / (c.beta * s.h * s.h),
+                                  (1.0 - c.af) * c.gamma / (c.beta * s.h), 1.0 - c.af);
+    s_h_ = s.h;
+    s_generation_ = s.generation;
+  }
+  std::vector<Triplet>& t = tangent_triplets_;
+  t.clear();
+  for (ElementSlot& e : slots_) {
+    if ((e.kind != SlotKind::nonlinear && e.kind != SlotKind::speed_linear) || !e.active) continue;
+    if (e.sparse) {
+      for_each_jac_entry(e, [&](Index i, Index j, double value) {
+        t.emplace_back(e.dofs[static_cast<size_t>(i)], e.dofs[static_cast<size_t>(j)], -w * value);
+      });
+      continue;
+    }
+    for (Index i = 0; i < e.size(); ++i)
+      for (Index j = 0; j < e.size(); ++j)
+        if (e.jac(i, j) != 0.0)
+          t.emplace_back(e.dofs[static_cast<size_t>(i)], e.dofs[static_cast<size_t>(j)],
+                         -w * e.jac(i, j));
+  }
+  SparseMatrix gm(n_, n_);
+  gm.setFromTriplets(t.begin(), t.end());
+  tangent_lu_.compute(s_matrix_ + gm);
+  if (tangent_lu_.info() != Eigen::Success) return false;
+  br_.setZero(n_);
+  for (Index i = 0; i < nb_; ++i) br_[b[static_cast<size_t>(i)]] = r_[i];
+  rhs_full_.noalias() = -(s_matrix_ * br_);
+  x_full_ = tangent_lu_.solve(rhs_full_);
+  for (Index i = 0; i < nb_; ++i) dz_[i] = x_full_[b[static_cast<size_t>(i)]];
   return dz_.allFinite();
 }
 

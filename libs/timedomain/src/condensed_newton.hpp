@@ -18,7 +18,13 @@
 // each iteration a dense solve on the DOFs A of the elements whose Jacobian is
 // non-zero now: with G = dg/dz (non-zero on A only) and u = G_AA dz_A,
 //   (I - (1-af) W_AA G_AA) dz_A = -r_A,   dz = -r + (1-af) W_B[:, A] u,
-// and the full state is recovered once, x = x_lin + (1-af) W g. r is the exact
+// and the full state is recovered once, x = x_lin + (1-af) W g. The condensed
+// matrix is dense by nature (W_AA is a block of the inverse of the sparse S), so
+// its solve costs ~|A|^3; when the contacts touch more than sparse_above DOFs the
+// same Newton correction comes instead from the full sparse tangent,
+//   (S - (1-af) B G B^T) X = -S B r,   dz = B^T X
+// (X = -B r + (1-af) S^-1 B G B^T X, so B^T X solves the condensed equation), one
+// sparse LU of S plus the element triplets, whose cost follows the contacts. r is the exact
 // residual; when the speed moved the model stiffness off the factorised one,
 // further passes from the new x correct the linear part (a stale S costs passes,
 // never accuracy).
@@ -51,6 +57,11 @@ struct StepInput {
   double tolerance = 1e-10;     // Newton: |correction_i| <= tolerance (|x_i| + q_ref)
   int max_iterations = 25;
   int max_passes = 12;          // linear-part passes (speed-dependent model stiffness)
+  // Touched DOFs above which the condensed correction solves the full sparse
+  // tangent (the dense |A|^3 solve below). Measured with bench_marcher_blades
+  // (README): see kCondensedSparseAbove.
+  Index sparse_above = kCondensedSparseAbove;
+  static constexpr Index kCondensedSparseAbove = 120;
 };
 
 enum class StepOutcome { converged, retry, no_convergence, fatal };
@@ -95,6 +106,8 @@ class StepSolver {
   // Small dense solve on the active DOFs: dz from r (see above).
   // False when the correction is not finite.
   bool condensed_correction(const StepInput& in, const Factorization& s);
+  // The same correction from the full sparse tangent (many active DOFs).
+  bool sparse_correction(const StepInput& in, const Factorization& s);
   // slot.jac = dfdq + cv dfdv (+ the reference part); false when not finite.
   bool form_jacobian(ElementSlot& s) const;
 
@@ -109,6 +122,14 @@ class StepSolver {
   Eigen::MatrixXd gaa_, taa_;
   Eigen::VectorXd u_, rhs_a_, dza_;
   Eigen::PartialPivLU<Eigen::MatrixXd> small_lu_;
+  // The sparse correction: S at the factorisation's (h, generation), the tangent's
+  // triplets and LU, and full-size scratch.
+  SparseMatrix s_matrix_;
+  double s_h_ = -1.0;
+  long s_generation_ = -2;
+  std::vector<Triplet> tangent_triplets_;
+  Eigen::SparseLU<SparseMatrix> tangent_lu_;
+  Eigen::VectorXd br_, rhs_full_, x_full_;
   // Full Newton (the reference): tangent triplets and the dense tangent's storage.
   std::vector<Triplet> full_triplets_;
   Eigen::MatrixXd full_dense_;

@@ -386,6 +386,7 @@ MarcherSummary Marcher::Impl::advance_to(double t_end, const StepObserver& on_st
   in.g_guess = &g_c;
   in.tolerance = opt.newton_tolerance;
   in.max_iterations = opt.max_newton_iterations;
+  if (opt.condensed_sparse_above >= 0) in.sparse_above = opt.condensed_sparse_above;
   const double ca_scale = coef.error;
   while (t < t_end) {
     double t_next = t_end;

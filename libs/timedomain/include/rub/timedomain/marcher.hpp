@@ -101,6 +101,10 @@ struct MarcherOptions {
   double omega_refresh = 0.05;  // relative speed change that refreshes the factorised matrices
   int cache_size = 6;           // factorisations kept (least recently used dropped)
   Index dense_limit = 200;      // models up to this size use dense factorisations
+  // Condensed Newton: DOFs touched by the contacts above which a correction solves
+  // the full sparse tangent instead of the dense condensed system (-1: the
+  // measured default, 120; 0: always sparse; benchmarks compare the two).
+  Index condensed_sparse_above = -1;
   void validate() const;     // throws InputError naming the [timedomain] key
 };
 
