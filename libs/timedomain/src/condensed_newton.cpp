@@ -34,6 +34,22 @@ void for_each_jac_entry(const ElementSlot& e, F&& f) {
     if (e.jac_cv * x.value() != 0.0) f(x.row(), x.col(), e.jac_cv * x.value());
 }
 
+// Appends scale * jac of a slot (sparse or dense) to t in global DOFs: the element part of a
+// sparse tangent, shared by the correction's tangent and the full sparse tangent.
+void append_jacobian(const ElementSlot& e, double scale, std::vector<Triplet>& t) {
+  if (e.sparse) {
+    for_each_jac_entry(e, [&](Index i, Index j, double value) {
+      t.emplace_back(e.dofs[static_cast<size_t>(i)], e.dofs[static_cast<size_t>(j)], scale * value);
+    });
+    return;
+  }
+  for (Index i = 0; i < e.size(); ++i)
+    for (Index j = 0; j < e.size(); ++j)
+      if (e.jac(i, j) != 0.0)
+        t.emplace_back(e.dofs[static_cast<size_t>(i)], e.dofs[static_cast<size_t>(j)],
+                       scale * e.jac(i, j));
+}
+
 }  // namespace
 
 StepSolver::StepSolver(const LinearPart& linear, std::vector<ElementSlot>& slots)
@@ -243,17 +259,7 @@ bool StepSolver::sparse_correction(const StepInput& in, const Factorization& s) 
   t.clear();
   for (ElementSlot& e : slots_) {
     if ((e.kind != SlotKind::nonlinear && e.kind != SlotKind::speed_linear) || !e.active) continue;
-    if (e.sparse) {
-      for_each_jac_entry(e, [&](Index i, Index j, double value) {
-        t.emplace_back(e.dofs[static_cast<size_t>(i)], e.dofs[static_cast<size_t>(j)], -w * value);
-      });
-      continue;
-    }
-    for (Index i = 0; i < e.size(); ++i)
-      for (Index j = 0; j < e.size(); ++j)
-        if (e.jac(i, j) != 0.0)
-          t.emplace_back(e.dofs[static_cast<size_t>(i)], e.dofs[static_cast<size_t>(j)],
-                         -w * e.jac(i, j));
+    append_jacobian(e, -w, t);
   }
   SparseMatrix gm(n_, n_);
   gm.setFromTriplets(t.begin(), t.end());
@@ -377,17 +383,7 @@ StepResult StepSolver::solve_full(const StepInput& in, Index dense_limit) {
         res.message = e.element->describe() + ": non-finite Jacobian";
         return res;
       }
-      if (e.sparse) {
-        for_each_jac_entry(e, [&](Index i, Index j, double value) {
-          t.emplace_back(e.dofs[static_cast<size_t>(i)], e.dofs[static_cast<size_t>(j)], -w * value);
-        });
-        continue;
-      }
-      for (Index i = 0; i < e.size(); ++i)
-        for (Index j = 0; j < e.size(); ++j)
-          if (e.jac(i, j) != 0.0)
-            t.emplace_back(e.dofs[static_cast<size_t>(i)], e.dofs[static_cast<size_t>(j)],
-                           -w * e.jac(i, j));
+      append_jacobian(e, -w, t);
     }
     SparseMatrix gm(n_, n_);
     gm.setFromTriplets(t.begin(), t.end());
