@@ -10,3 +10,4 @@ rub_add_test(test_tolerance_proportionality SOURCES test_tolerance_proportionali
 target_compile_definitions(test_tolerance_proportionality PRIVATE
   RUB_PAPER_ROTOR_DIR="${PROJECT_SOURCE_DIR}/data/models/paper_rotor")
 rub_add_test(test_discontinuities SOURCES test_discontinuities.cpp LIBS rub::timedomain)
+rub_add_test(test_linear_propagator SOURCES test_linear_propagator.cpp LIBS rub::timedomain)

@@ -283,10 +283,29 @@ StepResult StepSolver::solve_condensed(const StepInput& in, const Factorization&
   const bool exact =
       !linear_.model_speed_dependent() || in.step.to.omega == linear_.omega_ref();
   for (int pass = 0; pass < in.max_passes; ++pass) {
-    residual_linear(in, pass == 0 ? qa_ : x_, r_full_);
-    if (pass == 0) x_ = qa_;
-    s.solve(r_full_, y_);
-    xl_ = x_ - y_;
+    if (pass == 0 && uses_propagator(s)) {
+      // S^-1 R_lin(qa) = u / cm + P [q_af - (ck/cm) u; v_af - (cc/cm) u; -f_F],
+      // u = am a_n (Factorization::propagator).
+      const auto& f = linear_.force_dofs();
+      const Index nf = static_cast<Index>(f.size());
+      const double af = in.c.af, am = in.c.am;
+      stack_.resize(2 * n_ + nf);
+      stack_.segment(0, n_) = (1.0 - af) * qa_ + af * *in.q - (am * s.ck / s.cm) * *in.a;
+      stack_.segment(n_, n_) = (1.0 - af) * vt_ + af * *in.v - (am * s.cc / s.cm) * *in.a;
+      for (Index j = 0; j < nf; ++j) {
+        const Index gj = f[static_cast<size_t>(j)];
+        stack_[2 * n_ + j] = -((1.0 - af) * (*in.p)[gj] + af * (*in.f_committed)[gj]);
+      }
+      y_.noalias() = s.propagator * stack_;
+      y_ += (am / s.cm) * *in.a;
+      x_ = qa_;
+      xl_ = qa_ - y_;
+    } else {
+      residual_linear(in, pass == 0 ? qa_ : x_, r_full_);
+      if (pass == 0) x_ = qa_;
+      s.solve(r_full_, y_);
+      xl_ = x_ - y_;
+    }
     if (nb_ > 0) {
       for (Index i = 0; i < nb_; ++i) zl_[i] = xl_[b[static_cast<size_t>(i)]];
       // Start: the linear solution plus the last forces (pass 0), else the current x.

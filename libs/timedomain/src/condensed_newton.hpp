@@ -28,6 +28,11 @@
 // residual; when the speed moved the model stiffness off the factorised one,
 // further passes from the new x correct the linear part (a stale S costs passes,
 // never accuracy).
+// With a propagator (Factorization::propagator: dense, nothing speed dependent)
+// S^-1 R_lin(qa) is one product with P = S^-1 [K C E_F] instead of the residual's
+// products and the triangular solves; the committed linear force L_n is then not
+// needed (uses_propagator(): the marcher skips it and computes it where another path
+// needs it).
 // Full Newton (the reference): the complete tangent assembled and factorised at
 // every iteration.
 // Elements with the SparseJacobian capability (ElementSlot::sparse) give G as
@@ -78,6 +83,9 @@ class StepSolver {
   StepSolver(const LinearPart& linear, std::vector<ElementSlot>& slots);
 
   StepResult solve_condensed(const StepInput& in, const Factorization& s);
+  // Whether solve_condensed with s takes the linear part from s's propagator (and
+  // so reads neither in.l_committed nor sets linear_force_at_solution's shortcut).
+  static bool uses_propagator(const Factorization& s) { return s.propagator.size() > 0; }
   StepResult solve_full(const StepInput& in, Index dense_limit);
 
   // After a converged solve: the step end x, and the B-space forces g at x.
@@ -115,6 +123,7 @@ class StepSolver {
   std::vector<ElementSlot>& slots_;
   Index n_, nb_;
   Eigen::VectorXd qa_, vt_, x_, xl_, r_full_, y_, vel_, acc_, tmp_;
+  Eigen::VectorXd stack_;  // the propagator's right-hand side (Factorization::propagator)
   Eigen::VectorXd lc_qa_;  // C_c vt + K_c qa (the first pass's linear force at x = qa)
   bool lc_qa_valid_ = false;
   Eigen::VectorXd z_, zl_, vb_, g_, r_, dz_, xb_;

@@ -82,6 +82,10 @@ LinearPart::LinearPart(const LinearModel& model, std::vector<ElementSlot>& slots
           std::lower_bound(b_dofs_.begin(), b_dofs_.end(), g) - b_dofs_.begin()));
   }
   set_reference(0.0, slots);
+  force_dofs_ = structure_.dofs_of({SlotKind::load, SlotKind::nonlinear, SlotKind::speed_linear});
+  propagator_allowed_ = dense_ && !model.speed_dependent() && !speed_dependent_ &&
+                        structure_.dofs_of({SlotKind::speed_linear}).empty() &&
+                        4 * static_cast<Index>(force_dofs_.size()) <= n_;
 }
 
 void LinearPart::constant_force(const Eigen::VectorXd& q, const Eigen::VectorXd& v, double omega,
@@ -220,6 +224,22 @@ Factorization::Factorization(const SparseMatrix& s, bool dense, bool symmetric,
   for (Index i = 0; i < nb; ++i) wb_.row(i) = w_.row(b[static_cast<size_t>(i)]);
 }
 
+void Factorization::prepare_propagator(const LinearPart& linear, double c_m, double c_c,
+                                       double c_k) {
+  if (!ok_ || (kind_ != Kind::dense_ldlt && kind_ != Kind::dense_lu)) return;
+  cm = c_m, cc = c_c, ck = c_k;
+  const Index n = linear.size();
+  const auto& f = linear.force_dofs();
+  const Index nf = static_cast<Index>(f.size());
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 2 * n + nf);
+  rhs.leftCols(n) = linear.dense_stiffness();
+  rhs.middleCols(n, n) = linear.dense_damping();
+  for (Index j = 0; j < nf; ++j) rhs(f[static_cast<size_t>(j)], 2 * n + j) = 1.0;
+  propagator = kind_ == Kind::dense_ldlt ? Eigen::MatrixXd(ldlt_.solve(rhs))
+                                         : Eigen::MatrixXd(lu_.solve(rhs));
+  if (!propagator.allFinite()) propagator.resize(0, 0);
+}
+
 void Factorization::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& out) const {
   switch (kind_) {
     case Kind::dense_ldlt: out = ldlt_.solve(rhs); break;
@@ -231,7 +251,7 @@ void Factorization::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& out) cons
 
 const Factorization* FactorCache::get(double h, const SchemeCoefficients& c,
                                       const LinearPart& linear, Index dense_limit,
-                                      long* factorizations, bool keep) {
+                                      long* factorizations, bool keep, bool propagator) {
   ++clock_;
   for (auto& e : entries_)
     if (e->h == h && e->generation == linear.generation()) {
@@ -255,6 +275,9 @@ const Factorization* FactorCache::get(double h, const SchemeCoefficients& c,
                                            linear.b_dofs());
   ++*factorizations;
   f->force_derivative = linear.force_derivative(c.gamma / (c.beta * h));
+  // A ladder step's factorisation serves many steps: its propagator (2 n^3) pays
+  // after a few hundred; a one-off landing step's would not.
+  if (keep && propagator && linear.propagator_allowed()) f->prepare_propagator(linear, cm, cc, ck);
   f->h = h;
   f->generation = linear.generation();
   f->last_used = clock_;

@@ -114,6 +114,15 @@ class LinearPart {
   // v = vt + cv (x - qa) by one product (dense models, speed-independent
   // stiffness only; empty otherwise).
   Eigen::MatrixXd force_derivative(double cv) const;
+  // Whether a step's linear part may come from a propagator (Factorization::
+  // prepare_propagator): a dense model, nothing speed dependent, no speed-dependent
+  // linear element, and the forces (loads, non-linear elements) on at most a quarter
+  // of the DOFs, force_dofs() (sorted).
+  bool propagator_allowed() const { return propagator_allowed_; }
+  const std::vector<Index>& force_dofs() const { return force_dofs_; }
+  // The dense C_c, K_c (dense models only).
+  const Eigen::MatrixXd& dense_damping() const { return c_dense_; }
+  const Eigen::MatrixXd& dense_stiffness() const { return k_dense_; }
 
  private:
   const LinearModel& model_;
@@ -132,6 +141,8 @@ class LinearPart {
   SparseMatrix c_ref_, k_ref_;      // everything at omega_ref, for S
   bool speed_dependent_ = false;
   bool symmetric_ = true;
+  bool propagator_allowed_ = false;
+  std::vector<Index> force_dofs_;
   double omega_ref_ = 0.0;
   long generation_ = 0;
 };
@@ -147,6 +158,18 @@ class Factorization {
   const Eigen::MatrixXd& wb() const { return wb_; }  // nb x nb
   // d(C_c v + K_c q)/dx along the step (LinearPart::force_derivative); may be empty.
   Eigen::MatrixXd force_derivative;
+  // The linear step's propagator P = S^-1 [K_c C_c E_F], n x (2n + |F|), E_F the
+  // columns of the identity at LinearPart::force_dofs(): with the residual of the
+  // linear part at the predictor qa (condensed_newton.hpp) written as
+  //   R_lin(qa) = K_c q_af + C_c v_af + M u - E_F f_F,   u = am a_n,
+  //   q_af = (1-af) qa + af q_n, v_af = (1-af) vt + af v_n,
+  //   f_F = (1-af) p_{n+1} + af F_n on F (zero elsewhere),
+  // and M = (S - cc C_c - ck K_c) / cm (S = cm M + cc C_c + ck K_c),
+  //   S^-1 R_lin(qa) = u / cm + P [q_af - (ck/cm) u; v_af - (cc/cm) u; -f_F]:
+  // one product per step. Empty unless prepare_propagator() ran (dense kinds only).
+  Eigen::MatrixXd propagator;
+  double cm = 0.0, cc = 0.0, ck = 0.0;  // S's coefficients (set with the propagator)
+  void prepare_propagator(const LinearPart& linear, double cm, double cc, double ck);
 
   double h = 0.0;
   long generation = -1;
@@ -169,8 +192,10 @@ class FactorCache {
   // it (counting one factorisation) when it is not cached. Null when S is singular.
   // keep = false (a step off the ladder, landing on a discontinuity): built in a
   // slot of its own, so that it never evicts the ladder's factorisations.
+  // propagator: also prepare the factorisation's propagator where the linear part allows.
   const Factorization* get(double h, const SchemeCoefficients& c, const LinearPart& linear,
-                           Index dense_limit, long* factorizations, bool keep = true);
+                           Index dense_limit, long* factorizations, bool keep = true,
+                           bool propagator = false);
   void clear() {
     entries_.clear();
     one_off_.reset();

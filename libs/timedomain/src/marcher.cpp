@@ -35,10 +35,14 @@ void Marcher::Impl::accept(const Step& step, double t_next, bool quiet,
     e.peak_force = std::max(e.peak_force, e.f.lpNorm<Eigen::Infinity>());
   }
   element_forces(p_next, f_c);
-  if (factor)
+  l_c_stale = factor && detail::StepSolver::uses_propagator(*factor);
+  if (l_c_stale) {
+    ++propagated;  // L_n: not needed by a next step by the propagator; settle_linear_force()
+  } else if (factor) {
     solver->linear_force_at_solution(input, *factor, l_c);
-  else
+  } else {
     linear->constant_force(q, v, step.to.omega, l_c);
+  }
   g_c = solver->g();
   peak_q = std::max(peak_q, q.lpNorm<Eigen::Infinity>());
   ++steps;
@@ -110,15 +114,20 @@ MarcherSummary Marcher::Impl::advance_to(double t_end, const StepObserver& on_st
     if (load_status == Status::retry) {
       r.outcome = detail::StepOutcome::retry;
     } else if (opt.condensed_newton) {
-      // A landing step is off the ladder: its factorisation is not kept.
-      factor = cache.get(h, coef, *linear, opt.dense_limit, &factorizations, !std::isfinite(jump));
+      // A landing step is off the ladder: its factorisation is not kept. Only the
+      // ladder's steps, which recur, get a propagator (2 n^3 on top of the
+      // factorisation's n^3 / 3; a step cut to land on t_end would not repay it).
+      factor = cache.get(h, coef, *linear, opt.dense_limit, &factorizations, !std::isfinite(jump),
+                         opt.linear_propagator && h == controller.ladder_step());
       if (factor) {
+        if (!detail::StepSolver::uses_propagator(*factor)) settle_linear_force();
         r = solver->solve_condensed(in, *factor);
       } else {
         r.outcome = detail::StepOutcome::no_convergence;
         r.message = "singular effective matrix";
       }
     } else {
+      settle_linear_force();
       r = solver->solve_full(in, opt.dense_limit);
     }
     newton += r.iterations;

@@ -20,7 +20,10 @@ std::vector<double> Marcher::save() const {
   out.push_back(static_cast<double>(m.linear->nb()));
   out.push_back(static_cast<double>(m.slots.size()));
   out.insert(out.end(), {m.t, m.instant.t, m.instant.theta, m.instant.omega, m.instant.omega_dot});
-  for (const Eigen::VectorXd* x : {&m.q, &m.v, &m.a, &m.l_c, &m.f_c, &m.g_c}) put(out, *x);
+  Eigen::VectorXd l_c;
+  m.linear_force(l_c);  // stale after a step by the propagator: computed here
+  const Eigen::VectorXd* lc = &l_c;
+  for (const Eigen::VectorXd* x : {&m.q, &m.v, &m.a, lc, &m.f_c, &m.g_c}) put(out, *x);
   out.insert(out.end(), {m.peak_q, m.linear->omega_ref(), static_cast<double>(m.steps),
                          static_cast<double>(m.rejected), static_cast<double>(m.newton),
                          static_cast<double>(m.factorizations), m.wall, m.error_floor});
@@ -62,6 +65,8 @@ void Marcher::restore(std::span<const double> s) {
   m.instant.omega = take();
   m.instant.omega_dot = take();
   for (Eigen::VectorXd* x : {&m.q, &m.v, &m.a, &m.l_c, &m.f_c, &m.g_c}) take_vec(*x);
+  m.l_c_stale = false;
+  m.propagated = 0;
   m.peak_q = take();
   const double omega_ref = take();
   m.steps = static_cast<long>(take());

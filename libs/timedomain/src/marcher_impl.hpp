@@ -150,6 +150,7 @@ struct Marcher::Impl {
     if (st != Status::ok) return st;
     element_forces(p_next, f_c);
     linear->constant_force(q, v, right.omega, l_c);
+    l_c_stale = false;
     a = mass_ldlt.solve(f_c - l_c);
     for (ElementSlot& e : slots) {
       if (e.kind == SlotKind::folded || e.kind == SlotKind::refreshed) continue;
@@ -208,7 +209,7 @@ struct Marcher::Impl {
     v = v0;
     reset_histories();
     err_vec.setZero(n);
-    steps = rejected = newton = factorizations = 0;
+    steps = rejected = newton = factorizations = propagated = 0;
     contacts->reset_counts();
     wall = 0.0;
     init_status = Status::ok;
@@ -232,6 +233,7 @@ struct Marcher::Impl {
     }
     element_forces(p_next, f_c);
     linear->constant_force(q, v, instant.omega, l_c);
+    l_c_stale = false;
     a = mass_ldlt.solve(f_c - l_c);
     for (ElementSlot& e : slots) {
       e.f_committed = e.f;
@@ -254,6 +256,22 @@ struct Marcher::Impl {
     error_floor = w0 > 0.0 && opt.error_time > 0.0 ? a0 / (w0 * w0) : 0.0;
   }
 
+  // The committed linear force L_n = C_c v + K_c q, which a step by the propagator
+  // does not need (StepSolver::uses_propagator) and so leaves stale: computed
+  // where another path (or a checkpoint) reads it. Round-off apart, it is what
+  // accept() would have computed.
+  void linear_force(Eigen::VectorXd& out) const {
+    if (l_c_stale)
+      linear->constant_force(q, v, instant.omega, out);
+    else
+      out = l_c;
+  }
+  void settle_linear_force() {
+    if (!l_c_stale) return;
+    linear->constant_force(q, v, instant.omega, l_c);
+    l_c_stale = false;
+  }
+
   void refresh(double omega) {
     linear->set_reference(omega, slots);
     cache.clear();
@@ -267,6 +285,7 @@ struct Marcher::Impl {
     s.rejected_steps = rejected;
     s.newton_iterations = newton;
     s.factorizations = factorizations;
+    s.propagated_steps = propagated;
     contacts->counts(&s.contact_points);
     s.contact_events = contacts->total_events();
     s.discontinuities = restarts;
@@ -312,6 +331,7 @@ struct Marcher::Impl {
   Instant instant;
   Eigen::VectorXd q, v, a, q_prev, v_prev, a_prev;
   Eigen::VectorXd l_c, f_c, g_c, p_next;  // committed L_n, F_n, B-space g; loads at n+1
+  bool l_c_stale = false;                 // l_c not computed (see linear_force())
   Eigen::VectorXd q1, v1, a1, err_vec, e_trial;  // err_vec: estimate of the last accepted step
   double peak_q = 0.0;
   double error_floor = 0.0;  // |a(t0)| / omega(t0)^2: the error weights' floor from the start
@@ -320,6 +340,7 @@ struct Marcher::Impl {
   double passed = -std::numeric_limits<double>::infinity();  // restarts done up to here
   long restarts = 0;
   long steps = 0, rejected = 0, newton = 0, factorizations = 0;
+  long propagated = 0;  // MarcherSummary::propagated_steps
   double wall = 0.0;
   Status init_status = Status::ok;
   std::string init_message;

@@ -46,6 +46,9 @@ class StepController {
   // call. Ignored with fixed steps.
   void set_hint(double hint);
 
+  // The ladder step propose() starts from (its result equals it unless the step is
+  // cut to land on t_end or a grid point).
+  double ladder_step() const { return step_at(o_.adaptive ? std::max(level_, hint_level_) : level_); }
   // Whether a step of length h may contain a contact event.
   bool event_allowed(double h) const { return h <= dt_event_ * (1.0 + 1e-12); }
   double dt_event() const { return dt_event_; }

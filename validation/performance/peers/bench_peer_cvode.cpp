@@ -10,10 +10,15 @@
 //             - C v - K q)), C and K from LinearStructure (the assembly both
 //             solvers use), f and its Jacobians from the element library's
 //             evaluate(); the exact Jacobian of y' given to CVODE; rtol 1e-2 ..
-//             1e-6, atol rtol x 1e-4 m on q and rtol x 0.05 m/s on v (the peak
+//             1e-7 (a decade past the goal's 1e-6, so that the curves span it),
+//             atol rtol x 1e-4 m on q and rtol x 0.05 m/s on v (the peak
 //             displacement and velocity's orders)
 //   rubtm     the marcher with the case's options (generalised-alpha rho_inf
-//             0.8, the default dt_max 1e-4 s) at tolerance 1e-2 .. 1e-6
+//             0.8, the default dt_max 1e-4 s) at tolerance 1e-2 .. 1e-7;
+//             rubtm_solve: the same without the linear propagator
+//             (MarcherOptions::linear_propagator = false: the residual's products
+//             and the triangular solves per step, as before session 6), printed
+//             with the ratio, not written to the CSV
 //   reference CVODE (dense) at rtol 1e-11; a tight rubtm run (tolerance 1e-9,
 //             dt_max 2e-6 s, dt_event 2.5e-7 s) is held against it (printed)
 // Errors, from disk.x and disk.y sampled every 0.1 ms by each solver's own
@@ -73,6 +78,14 @@ struct Samples {
     double p = 0.0;
     for (size_t k = 0; k < x.size(); ++k) p = std::max(p, std::hypot(x[k], y[k]));
     return p;
+  }
+  // max_k |(x, y)_k - (o.x, o.y)_k| / peak() (1 when the sample counts differ).
+  double max_difference(const Samples& o) const {
+    if (o.x.size() != x.size()) return 1.0;
+    double worst = 0.0;
+    for (size_t k = 0; k < x.size(); ++k)
+      worst = std::max(worst, std::hypot(x[k] - o.x[k], y[k] - o.y[k]));
+    return worst / peak();
   }
 };
 
@@ -397,13 +410,17 @@ int main(int argc, char** argv) {
   bool ok = ref.ok && check.ok;
   std::printf("%-12s %8s %10s %9s %9s %8s %10s %10s\n", "solver", "tol", "cpu_s", "steps",
               "rhs/Newt", "jac/fact", "err_peak", "err_hist");
-  for (double tol : {1e-2, 1e-3, 1e-4, 1e-5, 1e-6}) {
+  for (double tol : {1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7}) {
     MarcherOptions o = c.timedomain;
     o.tolerance = tol;
     std::vector<Result> row;
     row.push_back(run_rubtm(c, o, "rubtm", duration, dx, dy));
     row.push_back(run_cvode(sys, tol, false, duration, dx, dy));
     row.push_back(run_cvode(sys, tol, true, duration, dx, dy));
+    MarcherOptions o_solve = o;
+    o_solve.linear_propagator = false;
+    row.push_back(run_rubtm(c, o_solve, "rubtm_solve", duration, dx, dy));
+    const double solve_difference = row[3].s.max_difference(row[0].s);
     for (Result& r : row) {
       compare(&r, ref.s);
       ok = ok && r.ok;
@@ -412,14 +429,18 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
       results.push_back(std::move(r));
     }
-    std::printf("  CPU ratio at this tolerance: CVODE dense / rubtm %.2f, CVODE KLU / rubtm %.2f\n",
-                row[1].cpu_s / row[0].cpu_s, row[2].cpu_s / row[0].cpu_s);
+    std::printf("  CPU ratio at this tolerance: CVODE dense / rubtm %.2f, CVODE KLU / rubtm %.2f, "
+                "rubtm_solve / rubtm %.2f (history difference %.1e of the peak)\n",
+                row[1].cpu_s / row[0].cpu_s, row[2].cpu_s / row[0].cpu_s,
+                row[3].cpu_s / row[0].cpu_s, solve_difference);
   }
   FILE* f = std::fopen((out / "work_precision_cvode.csv").c_str(), "w");
   std::fprintf(f, "solver,tolerance,cpu_s,steps,rhs,jacobians,err_peak,err_history\n");
-  for (const Result& r : results)
+  for (const Result& r : results) {
+    if (r.solver == "rubtm_solve") continue;  // printed only (the comparison before/after)
     std::fprintf(f, "%s,%.0e,%.6f,%ld,%ld,%ld,%.6e,%.6e\n", r.solver.c_str(), r.tolerance, r.cpu_s,
                  r.steps, r.rhs, r.jacobians, r.err_peak, r.err_history);
+  }
   std::fclose(f);
   std::printf("wrote %s and %s\n", (out / "work_precision_cvode.csv").c_str(),
               (out / "reference.csv").c_str());

@@ -11,7 +11,7 @@ unbalance me (w^2 cos th + w' sin th, w^2 sin th - w' cos th) at disk, the
 centreline snub to ground (clearance 1.5e-4 m, 1e7 N/m, friction 0.1 in the
 fixed sense: F = -k (R - c) (n + mu t) when R > c), the ramp 40 -> 68 Hz over
 2 s. The first-order system y = (q, v), y' = (v, M^-1 (p + f - C v - K q)),
-with its exact Jacobian; rtol 1e-2 .. 1e-6, atol rtol x 1e-4 m on q and rtol x
+with its exact Jacobian; rtol 1e-2 .. 1e-7, atol rtol x 1e-4 m on q and rtol x
 0.05 m/s on v (as bench_peer_cvode). CPU time: time.thread_time() around
 solve_ivp. Never asserts timings.
 
@@ -124,7 +124,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("out")
     ap.add_argument("duration", nargs="?", type=float)
-    ap.add_argument("--tolerances", default="1e-2,1e-3,1e-4,1e-5,1e-6")
+    ap.add_argument("--tolerances", default="1e-2,1e-3,1e-4,1e-5,1e-6,1e-7")
     ap.add_argument("--methods", default="Radau,BDF")
     a = ap.parse_args()
     ref_t, ref_x, ref_y = [], [], []

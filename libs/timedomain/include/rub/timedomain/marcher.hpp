@@ -67,6 +67,12 @@ struct MarcherOptions {
   bool condensed_newton = true;  // false: full Newton, a factorisation per iteration (benchmark)
   bool sparse_jacobians = true;  // false: dense Jacobians even from SparseJacobian elements
                                  // (tests, benchmark)
+  // Dense models whose linear part does not depend on the speed: the linear part
+  // of each step by one product with P = S^-1 [K C M E_F] kept with each ladder
+  // factorisation (F: the loaded and non-linear DOFs), instead of the residual's
+  // products and the triangular solves (the same equations, other round-off;
+  // README "Peers"). false: the residual and the solve (tests, benchmark).
+  bool linear_propagator = true;
   int max_newton_iterations = 25;
   // Tuning (defaults suit most runs; rubtm binds the ones a case file may set):
   double newton_tolerance = 1e-10;  // Newton converged: |residual_i| <= this * (|q_i| + q_ref)
@@ -125,6 +131,10 @@ struct MarcherSummary {
   long rejected_steps = 0;
   long newton_iterations = 0;
   long factorizations = 0;
+  // Accepted steps whose linear part came from the linear propagator
+  // (MarcherOptions::linear_propagator), counted by this marcher object since its
+  // set_state() or restore() (not kept in checkpoints).
+  long propagated_steps = 0;
   // Contact points opening or closing, over accepted steps: every point of an
   // element with the ContactPoints capability (a blade of an annular snub), one
   // point per other non-smooth element. contact_events is their sum.
