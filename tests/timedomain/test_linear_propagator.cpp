@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "marcher_fixtures.hpp"
+#include "rub/elements/damping.hpp"
 
 using namespace rub;
 using namespace rub::test;
@@ -17,19 +18,24 @@ using std::numbers::pi;
 
 namespace {
 
-// A chain of 16 masses on springs to ground; two dashpots (mass 5 and the tip:
-// damping not proportional, folded into C); a gap spring (a stop) at the tip, a
-// cubic spring between masses 3 and 4 and a harmonic force at the tip: three
-// forced DOFs of 16, so the propagator applies.
+// A chain of 16 masses on springs to ground; damping either by two dashpots (mass 5
+// and the tip: not proportional, folded into C) or Rayleigh (proportional: the
+// propagator's one-block form); a gap spring (a stop) at the tip, a cubic spring
+// between masses 3 and 4 and a harmonic force at the tip: three forced DOFs of 16,
+// so the propagator applies.
 struct Chain16 {
   LinearModel model;
   std::vector<std::unique_ptr<Element>> elements;
   static constexpr Index n = 16;
-  Chain16() : model(chain()) {
+  explicit Chain16(bool rayleigh = false) : model(chain()) {
     elements.push_back(make_gap_spring({.dof_a = n - 1, .gap = 1.0e-4, .stiffness = 2.0e6}));
     elements.push_back(make_cubic_spring({.dof_a = 3, .dof_b = 4, .k3 = 1.0e10}));
-    elements.push_back(make_dashpot({.dof_a = 5, .c = 3.0}));
-    elements.push_back(make_dashpot({.dof_a = n - 1, .c = 1.0}));
+    if (rayleigh) {
+      elements.push_back(make_rayleigh_damping({.alpha = 3.0, .beta = 2.0e-5}, model));
+    } else {
+      elements.push_back(make_dashpot({.dof_a = 5, .c = 3.0}));
+      elements.push_back(make_dashpot({.dof_a = n - 1, .c = 1.0}));
+    }
     elements.push_back(make_harmonic_force({.dof = n - 1, .amplitude = 60.0, .order = 1.0}));
   }
   static LinearModel chain() {
@@ -49,9 +55,10 @@ struct Chain16 {
 }  // namespace
 
 TEST_CASE("the linear propagator gives the residual-and-solve steps to round-off") {
-  Chain16 cc;
   const auto schedule = constant_speed(2.0 * pi * 60.0);
+  for (const bool rayleigh : {false, true})
   for (Scheme s : kSchemes) {
+    Chain16 cc(rayleigh);
     MarcherOptions o;
     o.scheme = s;
     o.rho_inf = s == Scheme::hht ? 0.7 : 0.8;
@@ -81,7 +88,7 @@ TEST_CASE("the linear propagator gives the residual-and-solve steps to round-off
       closings += now && !was;
       was = now;
     }
-    INFO("scheme " << int(s) << " propagator: " << ra.brief() << "; solve: " << rb.brief()
+    INFO("rayleigh " << rayleigh << ", scheme " << int(s) << " propagator: " << ra.brief() << "; solve: " << rb.brief()
                    << "; worst difference " << worst / peak << " of the peak");
     CHECK(closings >= 5);  // the stop closes and opens many times
     // All but the steps cut to land on a chunk end (off the ladder: no propagator).

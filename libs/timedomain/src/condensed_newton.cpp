@@ -286,18 +286,29 @@ StepResult StepSolver::solve_condensed(const StepInput& in, const Factorization&
     if (pass == 0 && uses_propagator(s)) {
       // S^-1 R_lin(qa) = u / cm + P [q_af - (ck/cm) u; v_af - (cc/cm) u; -f_F],
       // u = am a_n (Factorization::propagator).
+      // Proportional damping: S^-1 R_lin(qa) = w / m' + P [q_af + beta v_af - (k'/m') w; -f_F],
+      // w = alpha v_af + u.
       const auto& f = linear_.force_dofs();
       const Index nf = static_cast<Index>(f.size());
       const double af = in.c.af, am = in.c.am;
-      stack_.resize(2 * n_ + nf);
-      stack_.segment(0, n_) = (1.0 - af) * qa_ + af * *in.q - (am * s.ck / s.cm) * *in.a;
-      stack_.segment(n_, n_) = (1.0 - af) * vt_ + af * *in.v - (am * s.cc / s.cm) * *in.a;
+      const Index head = s.proportional ? n_ : 2 * n_;
+      stack_.resize(head + nf);
+      if (s.proportional) {
+        const double mp = s.cm + s.cc * s.alpha, kp = s.ck + s.cc * s.beta;
+        tmp_ = (1.0 - af) * vt_ + af * *in.v;               // v_af
+        acc_ = s.alpha * tmp_ + am * *in.a;                 // w
+        stack_.head(n_) = (1.0 - af) * qa_ + af * *in.q + s.beta * tmp_ - (kp / mp) * acc_;
+        y_ = (1.0 / mp) * acc_;
+      } else {
+        stack_.segment(0, n_) = (1.0 - af) * qa_ + af * *in.q - (am * s.ck / s.cm) * *in.a;
+        stack_.segment(n_, n_) = (1.0 - af) * vt_ + af * *in.v - (am * s.cc / s.cm) * *in.a;
+        y_ = (am / s.cm) * *in.a;
+      }
       for (Index j = 0; j < nf; ++j) {
         const Index gj = f[static_cast<size_t>(j)];
-        stack_[2 * n_ + j] = -((1.0 - af) * (*in.p)[gj] + af * (*in.f_committed)[gj]);
+        stack_[head + j] = -((1.0 - af) * (*in.p)[gj] + af * (*in.f_committed)[gj]);
       }
-      y_.noalias() = s.propagator * stack_;
-      y_ += (am / s.cm) * *in.a;
+      y_.noalias() += s.propagator * stack_;
       x_ = qa_;
       xl_ = qa_ - y_;
     } else {

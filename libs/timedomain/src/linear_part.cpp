@@ -86,6 +86,23 @@ LinearPart::LinearPart(const LinearModel& model, std::vector<ElementSlot>& slots
   propagator_allowed_ = dense_ && !model.speed_dependent() && !speed_dependent_ &&
                         structure_.dofs_of({SlotKind::speed_linear}).empty() &&
                         4 * static_cast<Index>(force_dofs_.size()) <= n_;
+  if (propagator_allowed_) {
+    // C_c = alpha M + beta K_c? Least squares on the entries (Frobenius products).
+    const Eigen::MatrixXd m(model.mass());
+    const auto dot = [](const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+      return (a.array() * b.array()).sum();
+    };
+    const double mm = dot(m, m), mk = dot(m, k_dense_), kk = dot(k_dense_, k_dense_);
+    const double cm = dot(c_dense_, m), ck = dot(c_dense_, k_dense_);
+    const double det = mm * kk - mk * mk;
+    if (det > 1e-12 * mm * kk) {
+      alpha_ = (cm * kk - ck * mk) / det;
+      beta_ = (ck * mm - cm * mk) / det;
+      proportional_ =
+          (c_dense_ - alpha_ * m - beta_ * k_dense_).norm() <= 1e-12 * std::max(c_dense_.norm(), 1e-300);
+    }
+    if (!proportional_) alpha_ = beta_ = 0.0;
+  }
 }
 
 void LinearPart::constant_force(const Eigen::VectorXd& q, const Eigen::VectorXd& v, double omega,
@@ -228,13 +245,16 @@ void Factorization::prepare_propagator(const LinearPart& linear, double c_m, dou
                                        double c_k) {
   if (!ok_ || (kind_ != Kind::dense_ldlt && kind_ != Kind::dense_lu)) return;
   cm = c_m, cc = c_c, ck = c_k;
+  proportional = linear.proportional();
+  alpha = linear.alpha(), beta = linear.beta();
   const Index n = linear.size();
   const auto& f = linear.force_dofs();
   const Index nf = static_cast<Index>(f.size());
-  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 2 * n + nf);
+  const Index blocks = proportional ? 1 : 2;  // S^-1 K_c (and S^-1 C_c)
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, blocks * n + nf);
   rhs.leftCols(n) = linear.dense_stiffness();
-  rhs.middleCols(n, n) = linear.dense_damping();
-  for (Index j = 0; j < nf; ++j) rhs(f[static_cast<size_t>(j)], 2 * n + j) = 1.0;
+  if (!proportional) rhs.middleCols(n, n) = linear.dense_damping();
+  for (Index j = 0; j < nf; ++j) rhs(f[static_cast<size_t>(j)], blocks * n + j) = 1.0;
   propagator = kind_ == Kind::dense_ldlt ? Eigen::MatrixXd(ldlt_.solve(rhs))
                                          : Eigen::MatrixXd(lu_.solve(rhs));
   if (!propagator.allFinite()) propagator.resize(0, 0);

@@ -120,6 +120,12 @@ class LinearPart {
   // of the DOFs, force_dofs() (sorted).
   bool propagator_allowed() const { return propagator_allowed_; }
   const std::vector<Index>& force_dofs() const { return force_dofs_; }
+  // Whether C_c = alpha M + beta K_c (proportional damping, to 1e-12 of |C_c|, found
+  // by least squares on the dense matrices when the propagator is allowed); then the
+  // propagator needs S^-1 K_c only (Factorization::propagator).
+  bool proportional() const { return proportional_; }
+  double alpha() const { return alpha_; }
+  double beta() const { return beta_; }
   // The dense C_c, K_c (dense models only).
   const Eigen::MatrixXd& dense_damping() const { return c_dense_; }
   const Eigen::MatrixXd& dense_stiffness() const { return k_dense_; }
@@ -142,6 +148,8 @@ class LinearPart {
   bool speed_dependent_ = false;
   bool symmetric_ = true;
   bool propagator_allowed_ = false;
+  bool proportional_ = false;
+  double alpha_ = 0.0, beta_ = 0.0;
   std::vector<Index> force_dofs_;
   double omega_ref_ = 0.0;
   long generation_ = 0;
@@ -167,8 +175,14 @@ class Factorization {
   // and M = (S - cc C_c - ck K_c) / cm (S = cm M + cc C_c + ck K_c),
   //   S^-1 R_lin(qa) = u / cm + P [q_af - (ck/cm) u; v_af - (cc/cm) u; -f_F]:
   // one product per step. Empty unless prepare_propagator() ran (dense kinds only).
+  // With proportional damping (LinearPart::proportional: C_c = alpha M + beta K_c) the
+  // residual is K_c (q_af + beta v_af) + M w - E_F f_F, w = alpha v_af + u, and
+  // S = m' M + k' K_c (m' = cm + cc alpha, k' = ck + cc beta), so P = S^-1 [K_c E_F]
+  // (n x (n + |F|)) and S^-1 R_lin(qa) = w / m' + P [q_af + beta v_af - (k'/m') w; -f_F].
   Eigen::MatrixXd propagator;
   double cm = 0.0, cc = 0.0, ck = 0.0;  // S's coefficients (set with the propagator)
+  bool proportional = false;            // P = S^-1 [K_c E_F] (the proportional form)
+  double alpha = 0.0, beta = 0.0;       // ... with C_c = alpha M + beta K_c
   void prepare_propagator(const LinearPart& linear, double cm, double cc, double ck);
 
   double h = 0.0;
