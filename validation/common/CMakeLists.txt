@@ -10,7 +10,9 @@ rub_add_test(test_closed_forms SOURCES test_closed_forms.cpp LABELS "unit;valida
 target_include_directories(test_closed_forms PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # rub_add_suite(NAME SOURCES ... [LABELS ...]): a validation suite (doctest) with
-# the support library; label `validation` (add `long` for the finer variants).
+# the support library; label `validation` (add `long` for the finer variants,
+# `heavy` for the default suites of minutes under the sanitizers, which the ASan
+# stage of scripts/run-tests.sh leaves out).
 # Each suite target writes only below its own folder, validation-out/NAME
 # (output_root()), so variants of one suite never share files under ctest -j.
 set(RUB_SUITE_OUTPUT_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/suite_output.cpp CACHE INTERNAL "")
