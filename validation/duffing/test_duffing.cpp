@@ -7,8 +7,9 @@
 //     upper branch nearest the speed, points/NNNN.toml); each transient runs at the speed of
 //     its HB point, so the reference is that point's h1 exactly. First harmonic by a DFT over
 //     the last 10 periods: within 1e-4 relative of HB. Marcher settings that achieve it:
-//     tolerance 1e-10, dt_max = T/256 (output rows at T/256); the lower branch needs 120
-//     periods from rest (decay exp(-0.025 t): 8e-9 after 620 s).
+//     tolerance 5e-9 per unit step (error_time 0.1 s; was 1e-10 per step), dt_max = T/256
+//     (output rows at T/256); the lower branch needs 120 periods from rest (decay
+//     exp(-0.025 t): 8e-9 after 620 s).
 //   - a transient seeded on the unstable middle branch leaves it: after 200 periods its first
 //     harmonic is far (> 10 %) from the middle value and within 1e-3 of one of the stable
 //     branches at that speed (quadratic interpolation of the HB curve between its points).

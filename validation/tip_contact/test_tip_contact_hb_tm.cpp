@@ -5,7 +5,8 @@
 // element (rubhb through its sparse Jacobians):
 //   rubhb: one point at the case's speed, H = 25, 512 samples (long: H = 50, 1024);
 //   rubtm: from rest for 15 revolutions (dt_max = T / 2048; long: T / 4096 and
-//          tolerance 1e-8), the harmonics by a DFT over the last 5 whole periods.
+//          tolerance 1e-6 per unit step), the harmonics by a DFT over the last 5
+//          whole periods.
 // Every harmonic 0..25 of the blade tips (radial, tangential, axial) and of the
 // rotor's axial motion agrees to 1e-3 of the channel's peak. Measured (worst
 // harmonic per channel): 3.1e-5 .. 1.8e-4 (disk.z at h10); long 5.3e-6 ..
@@ -63,8 +64,10 @@ TEST_CASE("six reduced blades against an oval casing: rubhb harmonics = rubtm st
                                       "timedomain.duration=" + num(kPeriods * T)};
   if (RUB_LONG)
     tm_args.insert(tm_args.end(), {"--set", "timedomain.dt_max=" + num(T / 4096), "--set",
-                                   "timedomain.tolerance=1e-8", "--set",
-                                   "timedomain.error_time=0"});  // 1e-8 per step, as chosen
+                                   "timedomain.tolerance=1e-6", "--set",
+                                   "timedomain.error_time=0.1"});
+  // 1e-6 per unit step: the gaps of the former 1e-8 per step (worst 4.49e-5 harmonic,
+  // 3.58e-4 peak) at its steps (98,350; was 97,987); 1e-5: 71,600 steps, gaps up to 1.5x
   REQUIRE(run_rubtm(tm_args) == 0);
   const Table frf = read_table(hb / "frf.csv");
   REQUIRE(frf.rows() == 1);
