@@ -155,8 +155,10 @@ def main(argv):
                                            os.path.join(tmp, "%s_%g" % (name, tol)))
                     ep, eh = errors(t, x, t_ref, ref)
                     ratio = "%.2f" % (last / eh) if last is not None and eh > 0 else ""
-                    print("%-19s %8.0e %9d %8.2f %10.2e %11.2e %7s" %
-                          (name, tol, steps, cpu, ep, eh, ratio))
+                    # below the check run's difference the reference may be what is measured
+                    flag = "   (below the reference check)" if eh < rh else ""
+                    print("%-19s %8.0e %9d %8.2f %10.2e %11.2e %7s%s" %
+                          (name, tol, steps, cpu, ep, eh, ratio, flag))
                     sys.stdout.flush()
                     last = eh
             except (RuntimeError, subprocess.CalledProcessError) as e:
