@@ -1,8 +1,7 @@
 // The tip-contact broad phase (tip_contact_screen.cpp) is exact: every point it
 // skips has E <= the law's open_below(), and the element gives bit-identical
 // forces, Jacobians (dense and sparse), histories, contact states and step hints
-// with it and without it (the same law behind a forwarder that keeps the default
-// open_below() = -infinity, which turns the broad phase off), at random states in
+// with it and without it (TipContactParams::broad_phase = false), at random states in
 // and out of contact, with dynamic blades, lean, hade, a ring with axial DOFs, a
 // casing centre node, localised and global profiles.
 #include <doctest/doctest.h>
@@ -20,30 +19,6 @@ using namespace rub::testing;
 
 namespace {
 
-// The same law, with the broad phase off (the default open_below()).
-class EveryPoint final : public TipNormalLaw {
- public:
-  explicit EveryPoint(std::shared_ptr<const TipNormalLaw> law) : law_(std::move(law)) {}
-  std::unique_ptr<History> initial_history(int blades, int points) const override {
-    return law_->initial_history(blades, points);
-  }
-  void begin_trial(const History& committed, History* trial) const override {
-    law_->begin_trial(committed, trial);
-  }
-  Status evaluate(const Step& step, const TipKinematics& in, const History* committed,
-                  History* trial, TipLoad* out) const override {
-    return law_->evaluate(step, in, committed, trial, out);
-  }
-  double step_hint(const Step& step, const TipKinematics& in,
-                   const History* committed) const override {
-    return law_->step_hint(step, in, committed);
-  }
-  std::string describe() const override { return law_->describe(); }
-
- private:
-  std::shared_ptr<const TipNormalLaw> law_;
-};
-
 std::vector<double> saved(const History* h) {
   std::vector<double> out;
   if (h) h->save(&out);
@@ -59,7 +34,7 @@ struct Tally {
 void compare(const TipContactParams& prm, const StageSpec& spec, unsigned seed, double push,
              int states, Tally* tally) {
   TipContactParams off = prm;
-  off.law = std::make_shared<EveryPoint>(prm.law);
+  off.broad_phase = false;
   const TipContact a(prm), b(off);
   REQUIRE(a.law().open_below() > -std::numeric_limits<double>::infinity());
   const Index n = static_cast<Index>(a.dofs().size());
@@ -73,6 +48,7 @@ void compare(const TipContactParams& prm, const StageSpec& spec, unsigned seed, 
     const Index rotor = spec.rotor ? (spec.rotor_axial ? 5 : 2) : 0;
     st.q.tail(n - rotor) *= 0.3;
     const Step s = step_at(0.01 * k, angle(rng), 300.0);
+    CHECK(b.proved_open(s, st.q, open) == 0);  // off: every point evaluated
     tally->skipped += a.proved_open(s, st.q, open);
     tally->points += a.contact_points();
     for (int i = 0; i < a.contact_points(); ++i) {

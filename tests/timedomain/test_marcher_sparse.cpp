@@ -145,35 +145,47 @@ void check_same(const Trace& s, const Trace& d) {
   CHECK(s.summary.contact_events >= 4);
 }
 
-}  // namespace
+// The ring with the snub and an unbalance, which two comparisons below march.
+struct UnbalancedRing {
+  RingFixture ring;
+  LinearModel model = ring.model();
+  AnnularSnub snub{snub_params(ring)};
+  std::unique_ptr<Element> unbalance = make_unbalance({.dof_x = 0, .dof_y = 1, .me = 2e-3});
+  std::vector<const Element*> elements{unbalance.get(), &snub};
+  std::unique_ptr<SpeedSchedule> schedule = constant_speed(2.0 * pi * 20.0);
+};
 
-TEST_CASE("sparse Jacobians: an annular snub on a ring marches as with dense Jacobians") {
-  const RingFixture ring;
-  const LinearModel model = ring.model();
-  const AnnularSnub snub(snub_params(ring));
-  auto unbalance = make_unbalance({.dof_x = 0, .dof_y = 1, .me = 2e-3});
-  const std::vector<const Element*> elements{unbalance.get(), &snub};
-  const auto schedule = constant_speed(2.0 * pi * 20.0);
-  // The same run with sparse (the default) and with dense Jacobians.
-  auto sparse_vs_dense = [&](MarcherOptions o, double duration) {
-    const Trace s = march(model, snub, elements, *schedule, o, duration);
-    o.sparse_jacobians = false;
-    const Trace d = march(model, snub, elements, *schedule, o, duration);
-    check_same(s, d);
-  };
-  SUBCASE("condensed Newton, adaptive steps") {
+// compare(options, duration) with adaptive steps and with fixed steps of each
+// scheme (two doctest subcases).
+template <class Compare>
+void adaptive_and_fixed(Compare&& compare) {
+  SUBCASE("adaptive steps") {
     MarcherOptions o;
     o.tolerance = 1e-6;
     o.dt_max = 1e-4;
     o.newton_tolerance = 1e-12;
-    sparse_vs_dense(o, 0.06);
+    compare(o, 0.06);
   }
-  SUBCASE("condensed Newton, fixed steps, each scheme") {
+  SUBCASE("fixed steps, each scheme") {
     for (Scheme sc : kSchemes) {
       CAPTURE(int(sc));
-      sparse_vs_dense(fixed(sc, 2.5e-5), 0.03);
+      compare(fixed(sc, 2.5e-5), 0.03);
     }
   }
+}
+
+}  // namespace
+
+TEST_CASE("sparse Jacobians: an annular snub on a ring marches as with dense Jacobians") {
+  const UnbalancedRing r;
+  // The same run with sparse (the default) and with dense Jacobians.
+  auto sparse_vs_dense = [&](MarcherOptions o, double duration) {
+    const Trace s = march(r.model, r.snub, r.elements, *r.schedule, o, duration);
+    o.sparse_jacobians = false;
+    const Trace d = march(r.model, r.snub, r.elements, *r.schedule, o, duration);
+    check_same(s, d);
+  };
+  adaptive_and_fixed(sparse_vs_dense);  // condensed Newton
   SUBCASE("full Newton") {
     MarcherOptions o = fixed(Scheme::generalized_alpha, 2.5e-5);
     o.condensed_newton = false;
@@ -211,30 +223,12 @@ TEST_CASE("condensed Newton: the full sparse tangent (many touched DOFs) gives t
   // condensed_sparse_above = 0 takes the sparse tangent (S - (1-af) B G B^T) X = -S B r at
   // every correction; the default (120) keeps this 16-node ring on the dense condensed
   // solve. Same Newton corrections up to round-off: same steps, iterations, history.
-  const RingFixture ring;
-  const LinearModel model = ring.model();
-  const AnnularSnub snub(snub_params(ring));
-  auto unbalance = make_unbalance({.dof_x = 0, .dof_y = 1, .me = 2e-3});
-  const std::vector<const Element*> elements{unbalance.get(), &snub};
-  const auto schedule = constant_speed(2.0 * pi * 20.0);
-  auto sparse_vs_dense = [&](MarcherOptions o, double duration) {
+  const UnbalancedRing r;
+  adaptive_and_fixed([&](MarcherOptions o, double duration) {
     o.condensed_sparse_above = 0;
-    const Trace s = march(model, snub, elements, *schedule, o, duration);
-    o.condensed_sparse_above = -1;
-    const Trace d = march(model, snub, elements, *schedule, o, duration);
+    const Trace s = march(r.model, r.snub, r.elements, *r.schedule, o, duration);
+    o.condensed_sparse_above = MarcherOptions{}.condensed_sparse_above;
+    const Trace d = march(r.model, r.snub, r.elements, *r.schedule, o, duration);
     check_same(s, d);
-  };
-  SUBCASE("adaptive steps") {
-    MarcherOptions o;
-    o.tolerance = 1e-6;
-    o.dt_max = 1e-4;
-    o.newton_tolerance = 1e-12;
-    sparse_vs_dense(o, 0.06);
-  }
-  SUBCASE("fixed steps, each scheme") {
-    for (Scheme sc : kSchemes) {
-      CAPTURE(int(sc));
-      sparse_vs_dense(fixed(sc, 2.5e-5), 0.03);
-    }
-  }
+  });
 }

@@ -21,8 +21,7 @@
 // step control). The points in contact are counted after every accepted step
 // (mean and largest), outside the timed figures.
 // Every configuration runs twice in one process, side by side: the reference (the
-// stage's broad phase off -- the same law behind a forwarder keeping the default
-// open_below() -- and the condensed Newton's dense solve at any number of touched
+// stage's broad phase off (TipContactParams::broad_phase) and the condensed Newton's dense solve at any number of touched
 // DOFs: session 4's code paths) and the current code (broad phase on, the default
 // sparse threshold); with every point in contact also the sparse tangent forced
 // (condensed_sparse_above = 0), which with the reference's dense figures measures
@@ -112,20 +111,6 @@ class TimedStage final : public Element, public SparseJacobian, public ContactPo
   mutable long calls_ = 0;
 };
 
-// The same law with the broad phase off (TipNormalLaw's default open_below()).
-class EveryPoint final : public TipNormalLaw {
- public:
-  explicit EveryPoint(std::shared_ptr<const TipNormalLaw> law) : law_(std::move(law)) {}
-  Status evaluate(const Step& step, const TipKinematics& in, const History* committed,
-                  History* trial, TipLoad* out) const override {
-    return law_->evaluate(step, in, committed, trial, out);
-  }
-  std::string describe() const override { return law_->describe(); }
-
- private:
-  std::shared_ptr<const TipNormalLaw> law_;
-};
-
 // What runs: the reference (session 4's paths), the current code, and the current
 // code with the sparse tangent forced.
 enum class Variant { reference, current, sparse };
@@ -174,7 +159,7 @@ Case make_case(const LinearModel& model, int blades, int ring_nodes, Contact con
     p.ring_angles.push_back(2 * pi * i / ring_nodes);
   }
   p.law = std::make_shared<PenaltyLaw>(2e6, 0.1);
-  if (!broad_phase) p.law = std::make_shared<EveryPoint>(p.law);
+  p.broad_phase = broad_phase;
   p.friction.slip_velocity = 0.01;
   p.where = "bench_marcher_blades";
   auto stage = std::make_unique<TimedStage>(std::make_unique<TipContact>(p));
@@ -214,7 +199,7 @@ Figures measure(const LinearModel& paper, int blades, int nodes, Contact contact
   o.newton_tolerance = 1e-8;
   o.condensed_sparse_above = variant == Variant::reference ? std::numeric_limits<Index>::max()
                              : variant == Variant::sparse  ? 0
-                                                           : -1;
+                                                           : MarcherOptions{}.condensed_sparse_above;
   Marcher marcher(model, c.all, *schedule, o);
   marcher.set_state(0.0, Eigen::VectorXd::Zero(model.size()), Eigen::VectorXd::Zero(model.size()));
 

@@ -22,6 +22,7 @@ import resource
 import subprocess
 import sys
 import tempfile
+import tomllib
 
 import numpy as np
 
@@ -118,22 +119,11 @@ def main(argv):
     with tempfile.TemporaryDirectory(prefix="bench_vp_") as tmp:
         for name, case, channel, sets, tols, ref_tol in cases:
             try:
-                # the case's dt_max, after the suite-like overrides
-                dt_max = None
-                for s in sets:
-                    if s.startswith("timedomain.dt_max="):
-                        dt_max = float(s.split("=")[1])
-                if dt_max is None:
-                    chk = subprocess.run([rubtm, os.path.join(root, case), "--check"] +
-                                         sum((["--set", s] for s in sets), []),
-                                         capture_output=True, text=True, check=True)
-                    section = ""
-                    for line in chk.stdout.splitlines():
-                        st = line.strip()
-                        if st.startswith("["):
-                            section = st
-                        if section == "[timedomain]" and st.startswith("dt_max"):
-                            dt_max = float(st.split("=")[1].split("#")[0])
+                # the case's dt_max, after the suite-like overrides (the resolved case)
+                chk = subprocess.run([rubtm, os.path.join(root, case), "--check"] +
+                                     sum((["--set", s] for s in sets), []),
+                                     capture_output=True, text=True, check=True)
+                dt_max = float(tomllib.loads(chk.stdout)["timedomain"]["dt_max"])
                 base = sets
                 ref_sets = base + ["timedomain.error_time=0", "timedomain.tolerance=%g" % ref_tol,
                                    "timedomain.dt_max=%.17g" % (dt_max / 4)]

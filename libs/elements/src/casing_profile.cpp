@@ -71,18 +71,15 @@ CasingProfile::CasingProfile(std::vector<CasingProfileParams> profiles)
   }
 }
 
-void CasingProfile::discontinuities(std::vector<double>* times, std::vector<double>* angles,
-                                    std::vector<double>* speeds) const {
+void CasingProfile::discontinuities(std::vector<double>* times,
+                                    std::vector<AngleMark>* angles) const {
   for (const auto& p : profiles_) {
     if (p.kind == ProfileKind::offset) continue;
     if (p.has_rate && p.rate != 0.0) {
       times->push_back(p.start);
       if (std::isfinite(p.height)) times->push_back(p.start + p.height / p.rate);
     }
-    auto mark = [&](double a) {
-      angles->push_back(a);
-      speeds->push_back(p.angular_speed);
-    };
+    auto mark = [&](double a) { angles->push_back({a, p.angular_speed}); };
     if (p.kind == ProfileKind::segment && p.taper <= 0.0 && p.width < kTwoPi) {
       mark(p.angle - 0.5 * p.width);
       mark(p.angle + 0.5 * p.width);

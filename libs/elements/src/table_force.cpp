@@ -14,8 +14,7 @@
 namespace rub {
 namespace {
 
-class TableForce final : public Element, public HarmonicFreeze,
-                   public Discontinuities {
+class TableForce final : public Element, public HarmonicFreeze, public Discontinuities {
  public:
   explicit TableForce(const TableForceParams& p)
       : dof_(p.dof), t_(p.t), f_(p.force), description_(detail::describe_element(p.where, "table_force")) {

@@ -37,6 +37,7 @@ TipContact::TipContact(const TipContactParams& p)
       profile_(p.profiles),
       clearance_(p.clearance),
       law_(p.law),
+      broad_phase_(p.broad_phase),
       friction_(p.friction),
       description_(detail::describe_element(p.where, p.type)) {
   const std::string& w = p.where;
@@ -221,10 +222,10 @@ Traits TipContact::traits() const {
 
 void TipContact::discontinuities(std::vector<double>* times,
                                  std::vector<AngleMark>* angles) const {
-  std::vector<double> edges, speeds;
-  profile_.discontinuities(times, &edges, &speeds);
+  std::vector<AngleMark> edges;
+  profile_.discontinuities(times, &edges);
   for (const Point& p : points_)
-    for (size_t e = 0; e < edges.size(); ++e) angles->push_back({edges[e] - p.offset, speeds[e]});
+    for (const AngleMark& e : edges) angles->push_back({e.angle - p.offset, e.speed});
 }
 
 std::unique_ptr<History> TipContact::initial_history() const {

@@ -20,7 +20,7 @@
 // the law's answer there is TipLoad{} with nothing written (tip_normal_law.hpp),
 // exactly what the full path gives, so forces, Jacobians, history and probes are
 // bit-identical. A law with open_below() = -infinity (a liner's cursors) turns the
-// broad phase off.
+// broad phase off, and so does TipContactParams::broad_phase = false.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -53,7 +53,7 @@ inline double norm3(const NodeRows& n, ConstVec x) {
 void TipContact::screen(const Step& step, ConstVec q, TipScreen* s) const {
   s->on = false;
   const double open = law_->open_below();
-  if (!(open > -std::numeric_limits<double>::infinity())) return;
+  if (!broad_phase_ || !(open > -std::numeric_limits<double>::infinity())) return;
   const double t = step.to.t;
   s->ux = s->uy = s->rotor_z = s->tilt = 0.0;
   if (has_rotor_) {

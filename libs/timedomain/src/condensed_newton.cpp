@@ -248,10 +248,7 @@ bool StepSolver::sparse_correction(const StepInput& in, const Factorization& s) 
   const double w = 1.0 - in.c.af;
   const auto& b = linear_.b_dofs();
   if (s.h != s_h_ || s.generation != s_generation_) {
-    // The matrix the factorisation holds (FactorCache::get's coefficients).
-    const SchemeCoefficients& c = in.c;
-    s_matrix_ = linear_.effective((1.0 - c.am) / (c.beta * s.h * s.h),
-                                  (1.0 - c.af) * c.gamma / (c.beta * s.h), 1.0 - c.af);
+    s_matrix_ = linear_.effective(s.cm, s.cc, s.ck);  // the matrix the factorisation holds
     s_h_ = s.h;
     s_generation_ = s.generation;
   }

@@ -63,10 +63,8 @@ struct StepInput {
   int max_iterations = 25;
   int max_passes = 12;          // linear-part passes (speed-dependent model stiffness)
   // Touched DOFs above which the condensed correction solves the full sparse
-  // tangent (the dense |A|^3 solve below). Measured with bench_marcher_blades
-  // (README): see kCondensedSparseAbove.
-  Index sparse_above = kCondensedSparseAbove;
-  static constexpr Index kCondensedSparseAbove = 120;
+  // tangent (the dense |A|^3 solve below); MarcherOptions::condensed_sparse_above.
+  Index sparse_above = 120;
 };
 
 enum class StepOutcome { converged, retry, no_convergence, fatal };

@@ -241,10 +241,8 @@ Factorization::Factorization(const SparseMatrix& s, bool dense, bool symmetric,
   for (Index i = 0; i < nb; ++i) wb_.row(i) = w_.row(b[static_cast<size_t>(i)]);
 }
 
-void Factorization::prepare_propagator(const LinearPart& linear, double c_m, double c_c,
-                                       double c_k) {
+void Factorization::prepare_propagator(const LinearPart& linear) {
   if (!ok_ || (kind_ != Kind::dense_ldlt && kind_ != Kind::dense_lu)) return;
-  cm = c_m, cc = c_c, ck = c_k;
   proportional = linear.proportional();
   alpha = linear.alpha(), beta = linear.beta();
   const Index n = linear.size();
@@ -294,10 +292,11 @@ const Factorization* FactorCache::get(double h, const SchemeCoefficients& c,
                                            linear.size() <= dense_limit, linear.symmetric(),
                                            linear.b_dofs());
   ++*factorizations;
+  f->cm = cm, f->cc = cc, f->ck = ck;
   f->force_derivative = linear.force_derivative(c.gamma / (c.beta * h));
   // A ladder step's factorisation serves many steps: its propagator (2 n^3) pays
   // after a few hundred; a one-off landing step's would not.
-  if (keep && propagator && linear.propagator_allowed()) f->prepare_propagator(linear, cm, cc, ck);
+  if (keep && propagator && linear.propagator_allowed()) f->prepare_propagator(linear);
   f->h = h;
   f->generation = linear.generation();
   f->last_used = clock_;

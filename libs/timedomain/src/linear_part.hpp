@@ -180,10 +180,10 @@ class Factorization {
   // S = m' M + k' K_c (m' = cm + cc alpha, k' = ck + cc beta), so P = S^-1 [K_c E_F]
   // (n x (n + |F|)) and S^-1 R_lin(qa) = w / m' + P [q_af + beta v_af - (k'/m') w; -f_F].
   Eigen::MatrixXd propagator;
-  double cm = 0.0, cc = 0.0, ck = 0.0;  // S's coefficients (set with the propagator)
+  double cm = 0.0, cc = 0.0, ck = 0.0;  // S = cm M + cc C_c + ck K_c (FactorCache::get)
   bool proportional = false;            // P = S^-1 [K_c E_F] (the proportional form)
   double alpha = 0.0, beta = 0.0;       // ... with C_c = alpha M + beta K_c
-  void prepare_propagator(const LinearPart& linear, double cm, double cc, double ck);
+  void prepare_propagator(const LinearPart& linear);
 
   double h = 0.0;
   long generation = -1;

@@ -73,7 +73,7 @@ MarcherSummary Marcher::Impl::advance_to(double t_end, const StepObserver& on_st
   in.g_guess = &g_c;
   in.tolerance = opt.newton_tolerance;
   in.max_iterations = opt.max_newton_iterations;
-  if (opt.condensed_sparse_above >= 0) in.sparse_above = opt.condensed_sparse_above;
+  in.sparse_above = opt.condensed_sparse_above;
   const double ca_scale = coef.error;
   while (t < t_end) {
     double t_next = t_end;
@@ -90,9 +90,8 @@ MarcherSummary Marcher::Impl::advance_to(double t_end, const StepObserver& on_st
         // be a sliver whose acceleration is round-off: restart here.
         if (jump - t <= std::max(2.0 * gap, 1e-3 * h)) {
           std::string message;
-          if (restart_at(schedule.at(jump + gap), &message) == Status::fatal)
+          if (restart_past(jump, &message) == Status::fatal)
             return finish("element failure", message);
-          passed = jump + gap;
           continue;
         }
         t_next = jump - gap;
@@ -198,11 +197,9 @@ MarcherSummary Marcher::Impl::advance_to(double t_end, const StepObserver& on_st
     accept(step, t_next, quiet, q1, v1, a1, factor, in);
     if (on_step) on_step(MarchPoint{from, &q_prev, &v_prev, &a_prev}, MarchPoint{instant, &q, &v, &a});
     if (std::isfinite(jump)) {
-      const double gap = jump_gap(jump);
       std::string message;
-      if (restart_at(schedule.at(jump + gap), &message) == Status::fatal)
+      if (restart_past(jump, &message) == Status::fatal)
         return finish("element failure", message + " at t = " + seconds(jump));
-      passed = jump + gap;
     }
     if (stop && stop->load()) return finish("interrupted", "stopped at t = " + seconds(t));
   }

@@ -133,12 +133,11 @@ struct Marcher::Impl {
     return first;
   }
 
-  // Restarts the committed forces and the acceleration at a located
-  // discontinuity: the forces on its far side (evaluated at `right`) with the
-  // state q, v unchanged, M a = F - L again, as at set_state(). The step that
-  // follows then integrates the new force law from its start.
-  Status restart_at(const Instant& right, std::string* message) {
-    const Step step{right, right};
+  // The forces at `at` with the state q, v as it stands (the loads, the B-space
+  // elements from their committed histories), then M a = F - L: the start of a
+  // march (set_state) and the restart at a located discontinuity (restart_at).
+  Status start_forces(const Instant& at, std::string* message) {
+    const Step step{at, at};
     const auto& b = linear->b_dofs();
     Eigen::VectorXd z(linear->nb()), vb(linear->nb());
     for (Index i = 0; i < linear->nb(); ++i) {
@@ -149,9 +148,19 @@ struct Marcher::Impl {
     if (st == Status::ok) st = solver->evaluate_b(step, z, vb, true, 0.0, g_c, message);
     if (st != Status::ok) return st;
     element_forces(p_next, f_c);
-    linear->constant_force(q, v, right.omega, l_c);
+    linear->constant_force(q, v, at.omega, l_c);
     l_c_stale = false;
     a = mass_ldlt.solve(f_c - l_c);
+    return Status::ok;
+  }
+
+  // Restarts the committed forces and the acceleration at a located
+  // discontinuity: the forces on its far side (evaluated at `right`) with the
+  // state q, v unchanged, M a = F - L again, as at set_state(). The step that
+  // follows then integrates the new force law from its start.
+  Status restart_at(const Instant& right, std::string* message) {
+    const Step step{right, right};
+    if (const Status st = start_forces(right, message); st != Status::ok) return st;
     for (ElementSlot& e : slots) {
       if (e.kind == SlotKind::folded || e.kind == SlotKind::refreshed) continue;
       e.f_committed = e.f;
@@ -163,6 +172,15 @@ struct Marcher::Impl {
     controller.set_hint(contacts->step_hint(step));
     ++restarts;
     return Status::ok;
+  }
+
+  // restart_at() just past the located discontinuity at `jump` (jump_gap), which is
+  // then passed (next_jump looks beyond it); a fatal status leaves it unpassed.
+  Status restart_past(double jump, std::string* message) {
+    const double right = jump + jump_gap(jump);
+    const Status st = restart_at(schedule.at(right), message);
+    if (st != Status::fatal) passed = right;
+    return st;
   }
 
   void reset_histories() {
@@ -218,23 +236,11 @@ struct Marcher::Impl {
     if (linear->needs_refresh(instant.omega, opt.omega_refresh)) refresh(instant.omega);
     // Forces at the initial state (histories as initialised), then M a0 = F - L.
     const Step step{instant, instant};
-    const auto& b = linear->b_dofs();
-    Eigen::VectorXd z(linear->nb()), vb(linear->nb());
-    for (Index i = 0; i < linear->nb(); ++i) {
-      z[i] = q[b[static_cast<size_t>(i)]];
-      vb[i] = v[b[static_cast<size_t>(i)]];
-    }
-    Status st = loads(step, p_next, &init_message);
-    if (st == Status::ok) st = solver->evaluate_b(step, z, vb, true, 0.0, g_c, &init_message);
-    if (st != Status::ok) {
+    if (const Status st = start_forces(instant, &init_message); st != Status::ok) {
       init_status = st;
       a.setZero();
       return;
     }
-    element_forces(p_next, f_c);
-    linear->constant_force(q, v, instant.omega, l_c);
-    l_c_stale = false;
-    a = mass_ldlt.solve(f_c - l_c);
     for (ElementSlot& e : slots) {
       e.f_committed = e.f;
       e.active_committed = e.active;

@@ -85,6 +85,8 @@ void MarcherOptions::validate() const {
     bad("omega_refresh", omega_refresh, "must be > 0");
   if (cache_size < 1) bad("cache_size", cache_size, "must be >= 1");
   if (dense_limit < 0) bad("dense_limit", static_cast<double>(dense_limit), "must be >= 0");
+  if (condensed_sparse_above < 0)
+    bad("condensed_sparse_above", static_cast<double>(condensed_sparse_above), "must be >= 0");
 }
 
 std::string MarcherSummary::brief() const {

@@ -26,6 +26,8 @@
 #include <string>
 #include <vector>
 
+#include "rub/elements/discontinuities.hpp"
+
 namespace rub {
 
 enum class ProfileKind { high_spot, ramp, segment, ovality, offset };
@@ -72,8 +74,7 @@ class CasingProfile {
   // without taper, a ramp's vertical fall (fall = 0) -- appended to *angles, and
   // the times where a growing height starts or stops (start, start + height/rate)
   // to *times. Kinks within a profile (a ramp's foot) are not marked.
-  void discontinuities(std::vector<double>* times, std::vector<double>* angles,
-                       std::vector<double>* speeds) const;
+  void discontinuities(std::vector<double>* times, std::vector<AngleMark>* angles) const;
 
  private:
   static double one(const CasingProfileParams& p, double phi, double t, double* slope);

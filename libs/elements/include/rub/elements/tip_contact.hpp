@@ -109,6 +109,10 @@ struct TipContactParams {
   std::vector<double> ring_angles{};     // ... at these angles, rad
   std::optional<NodeRows> casing_node{}; // or a casing centre node; neither: rigid casing
   std::shared_ptr<const TipNormalLaw> law{};  // required (PenaltyLaw without a liner)
+  // The broad phase (tip_contact_screen.cpp) where the law allows it; false: every
+  // point's kinematics and law at every evaluation (tests and benchmarks compare the
+  // two: the results are bit-identical).
+  bool broad_phase = true;
   FrictionParams friction{};
   std::string where{};
   std::string type = "tip_contact";      // for messages and describe()
@@ -214,6 +218,7 @@ class TipContact : public Element,
   CasingProfile profile_;
   double clearance_ = 0.0, tan_hade_ = 0.0, cos_hade_ = 1.0, sin_hade_ = 0.0;
   std::shared_ptr<const TipNormalLaw> law_;
+  bool broad_phase_ = true;
   FrictionParams friction_;
   std::vector<std::string> law_probes_;
   int max_columns_ = 0;

@@ -68,7 +68,7 @@ struct MarcherOptions {
   bool sparse_jacobians = true;  // false: dense Jacobians even from SparseJacobian elements
                                  // (tests, benchmark)
   // Dense models whose linear part does not depend on the speed: the linear part
-  // of each step by one product with P = S^-1 [K C M E_F] kept with each ladder
+  // of each step by one product with P = S^-1 [K C E_F] kept with each ladder
   // factorisation (F: the loaded and non-linear DOFs), instead of the residual's
   // products and the triangular solves (the same equations, other round-off;
   // README "Peers"). false: the residual and the solve (tests, benchmark).
@@ -108,9 +108,9 @@ struct MarcherOptions {
   int cache_size = 6;           // factorisations kept (least recently used dropped)
   Index dense_limit = 200;      // models up to this size use dense factorisations
   // Condensed Newton: DOFs touched by the contacts above which a correction solves
-  // the full sparse tangent instead of the dense condensed system (-1: the
-  // measured default, 120; 0: always sparse; benchmarks compare the two).
-  Index condensed_sparse_above = -1;
+  // the full sparse tangent instead of the dense condensed system (120: measured
+  // with bench_marcher_blades, README; 0: always sparse; benchmarks compare the two).
+  Index condensed_sparse_above = 120;
   void validate() const;     // throws InputError naming the [timedomain] key
 };
 
