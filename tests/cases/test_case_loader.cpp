@@ -273,6 +273,30 @@ TEST_CASE("--set overrides any key before checking") {
         std::string::npos);
 }
 
+TEST_CASE("error_time: the run's duration by default, seconds or 0 when given") {
+  LoadOptions o;
+  // kBase has duration 0.1 and no error_time: the tolerance bounds the whole run.
+  Case c = load_case_text(kBase, scratch("et") / "case.toml", o);
+  CHECK(c.duration == 0.1);
+  CHECK(c.timedomain.error_time == c.duration);
+  CHECK(c.resolved.find("error_time = \"duration\"") != std::string::npos);
+  o.overrides = {"timedomain.duration=2.5"};
+  CHECK(load_case_text(kBase, scratch("et") / "case.toml", o).timedomain.error_time == 2.5);
+  o.overrides = {"timedomain.error_time=\"duration\"", "timedomain.duration=3"};
+  CHECK(load_case_text(kBase, scratch("et") / "case.toml", o).timedomain.error_time == 3.0);
+  o.overrides = {"timedomain.error_time=0.25"};
+  c = load_case_text(kBase, scratch("et") / "case.toml", o);
+  CHECK(c.timedomain.error_time == 0.25);
+  CHECK(c.resolved.find("error_time = 0.25") != std::string::npos);
+  o.overrides = {"timedomain.error_time=0"};
+  CHECK(load_case_text(kBase, scratch("et") / "case.toml", o).timedomain.error_time == 0.0);
+  CHECK(error_of(kBase, {"timedomain.error_time=\"run\""})
+            .find("--set timedomain.error_time=\"run\": [timedomain] error_time = \"run\": expected a "
+                  "time in seconds (0: error per step) or \"duration\"") != std::string::npos);
+  CHECK(error_of(kBase, {"timedomain.error_time=-1"}).find("error_time") != std::string::npos);
+  CHECK(error_of(kBase, {"timedomain.error_time=true"}).find("error_time") != std::string::npos);
+}
+
 TEST_CASE("--unset removes a key or an element before the --set options") {
   const std::string ramp = kBase.substr(0, kBase.find("[speed]")) +
                            "[speed]\nschedule = \"ramp\"\nfrom_omega = 100.0\nto_omega = 300.0\n"

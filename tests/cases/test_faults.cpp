@@ -234,7 +234,10 @@ TEST_CASE("an element returning NaN or Inf: retried, then a failure naming it an
     // Every output so far is valid: whole rows up to the failure, the summary, the case.
     check_summary(d / "out/summary.json", "step collapse");
     const long rows = check_history(d / "out/history.csv", 0.05);
-    CHECK(rows == static_cast<long>(std::floor(r.summary.t_end / 0.05)) + 1);
+    // Rows up to t_end, and one within the history writer's slack (1e-12 of t) past it:
+    // the step may end a few 1e-12 s short of the row at t_bad.
+    const double reached = r.summary.t_end + 1e-12 * std::max(1.0, r.summary.t_end);
+    CHECK(rows == static_cast<long>(std::floor(reached / 0.05)) + 1);
     CHECK(fs::exists(d / "out/case.toml"));
     CHECK_FALSE(fs::exists(d / "out" / rub::OutputLock::kFileName));  // released
     // The last checkpoint (t = 6 s) still restarts, to the same failure.

@@ -8,6 +8,7 @@ rub_add_test(test_damping_at_speed SOURCES test_damping_at_speed.cpp LIBS rub::t
 rub_add_test(test_tolerance_proportionality SOURCES test_tolerance_proportionality.cpp
              LIBS rub::cases TIMEOUT 300)
 target_compile_definitions(test_tolerance_proportionality PRIVATE
-  RUB_PAPER_ROTOR_DIR="${PROJECT_SOURCE_DIR}/data/models/paper_rotor")
+  RUB_PAPER_ROTOR_DIR="${PROJECT_SOURCE_DIR}/data/models/paper_rotor"
+  RUB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/data/examples")
 rub_add_test(test_discontinuities SOURCES test_discontinuities.cpp LIBS rub::timedomain)
 rub_add_test(test_linear_propagator SOURCES test_linear_propagator.cpp LIBS rub::timedomain)

@@ -8,6 +8,13 @@
 // 1e-4 s, relative to the peak) against a run at tolerance 1e-7 must fall by at
 // least 5 for each decade of tolerance (1e-3 -> 1e-4 -> 1e-5), and stay within
 // a factor 10 of the tolerance.
+//
+// The default control on long, lightly damped runs (data/examples: the Duffing
+// oscillator over 300 s, the gap oscillator's impacts over 200 s; error_time
+// "duration", the cases' dt_max): against a run at 1e-8 with dt_max / 4, the
+// history error of q1 stays within the tolerance at 1e-3, 1e-4 and 1e-5 and
+// falls by at least 5 per decade. With the former default (error_time 0.1 s) the
+// step stayed at dt_max and the error at 2e-4 .. 2e-3 whatever the tolerance.
 
 #include <doctest/doctest.h>
 
@@ -38,5 +45,33 @@ TEST_CASE("the error of a rub run falls in proportion to the tolerance") {
     CHECK(e.history < 10.0 * tolerance);
     if (last > 0.0) CHECK(last / e.history >= 5.0);
     last = e.history;
+  }
+}
+
+TEST_CASE("on long lightly damped runs the default control keeps the error within the tolerance") {
+  for (const char* name : {"duffing.toml", "gap_oscillator.toml"}) {
+    CAPTURE(name);
+    const Case c = load_case(std::string(RUB_EXAMPLES_DIR) + "/" + name, LoadOptions{});
+    REQUIRE(c.timedomain.error_time == c.duration);  // the default, "duration"
+    auto run = [&](double tolerance, double dt_max) {
+      MarcherOptions o = c.timedomain;
+      o.tolerance = tolerance;
+      o.dt_max = dt_max;
+      bench::SampledRun r = bench::sampled_run(c, o, c.duration, "q1", c.timedomain.dt_max);
+      INFO(r.summary.brief());
+      REQUIRE(r.summary.ok());
+      return r;
+    };
+    const bench::SampledRun ref = run(1e-8, c.timedomain.dt_max / 4);
+    double last = 0.0;
+    for (double tolerance : {1e-3, 1e-4, 1e-5}) {
+      const bench::SampledRun r = run(tolerance, c.timedomain.dt_max);
+      const bench::RunError e = bench::run_error(r, ref);
+      MESSAGE(std::string(name) << " tolerance " << tolerance << ": " << r.summary.steps << " steps, history error "
+                   << e.history << ", peak error " << e.peak);
+      CHECK(e.history <= tolerance);
+      if (last > 0.0) CHECK(last / e.history >= 5.0);
+      last = e.history;
+    }
   }
 }

@@ -1,16 +1,26 @@
 #!/usr/bin/python3
 """Tolerance proportionality of rubtm on the validation suites' transient cases (issue 13 item 1).
 
-For each case below: rubtm with the default error control (error per unit step,
-error_time 0.1 s, the case's own dt_max) at tolerance T = 1e-3, 1e-4, 1e-5 (fewer where a
-run is costly, stated per case), against a tight reference run: error per step
-(error_time 0) at `ref_tol` with dt_max / 4. Printed per run: steps, CPU time (user + sys of
-the rubtm process), the error of the named output's peak (| max|x| - max|x_ref| | / max|x_ref|)
-and of its history (max over the output rows of |x - x_ref| / max|x_ref|), and the history
-error's ratio per decade of tolerance. The reference's own error is estimated from a second
-reference at 10 ref_tol and dt_max / 2 (its difference from the first). Windows are shortened
-where a full run is costly (the `sets` of each case say how). Never asserts timings; exits
-non-zero only when a run fails.
+For each case below: rubtm with the default error control (error per unit step over the
+whole run, error_time = "duration"; the case's own dt_max) at tolerance T = 1e-3 .. 1e-6
+(fewer where a run is costly, stated per case), against a tight reference run: the same
+control at `ref_tol` with dt_max / 4 (the dynamic-blade cases: error per step, error_time 0,
+as before). The suites themselves pin error_time = 0.1 s (the tolerances they were tuned
+with); here each run sets error_time = "duration", what a case file without the key gets.
+Printed per run: steps, CPU time (user + sys of the rubtm process), the error of the named
+output's peak (| max|x| - max|x_ref| | / max|x_ref|) and of its history (max over the output
+rows of |x - x_ref| / max|x_ref|), the history error over the tolerance, the ratio per decade,
+and whether dt_max held the step (fewer than 1.25 duration / dt_max steps) or the marcher's
+floor did (the error asked per step, about tolerance / steps, below 2e-12: the tolerance no
+longer sets the step). The reference's own error is estimated from a check run at dt_max / 2
+(10 ref_tol; for a reference per run, whose steps sit at that floor, the error per step at
+1e-12 on the other ladder): its difference from the reference; rows below it are flagged. A
+closing line per case says whether every decade
+above the reference's level is proportional (ratio >= 5) or left the step unmoved (fewer
+than 1.1x the steps: dt_max or the event rules hold it) with the looser run's error within
+its tolerance, and the worst error over the tolerance. Windows are shortened where a full run is costly
+(the `sets` of each case say how). Never asserts timings; exits non-zero only when a run
+fails.
 
 Usage: bench_validation_precision.py RUBTM REPO_ROOT [case name ...] [--tol 1e-3,1e-4]
 (output folders under a fresh temporary directory, removed at the end)
@@ -27,43 +37,44 @@ import tomllib
 import numpy as np
 
 # name, case file (relative to the repository), output channel, --set overrides
-# (the suite-like run, shortened), tolerances, reference tolerance (per step).
+# (the suite-like run, shortened), tolerances, reference: (error_time of the reference,
+# "duration" or 0 for error per step; its tolerance).
+T4 = [1e-3, 1e-4, 1e-5, 1e-6]
 CASES = [
     ("duffing", "validation/duffing/duffing.toml", "q1",
      # omega 1.2 rad/s, 30 periods, dt_max = interval = period / 256 (as the suite sets)
      ["speed.omega=1.2", "timedomain.duration=157.07963267948966",
       "timedomain.dt_max=0.020453077", "output.interval=0.020453077"],
-     [1e-3, 1e-4, 1e-5], 1e-10),
-    ("gap_free", "validation/gap/gap_free.toml", "q1", [], [1e-3, 1e-4, 1e-5], 1e-10),
+     T4, ("duration", 1e-8)),
+    ("gap_free", "validation/gap/gap_free.toml", "q1", [], T4, ("duration", 1e-8)),
     ("gap_forced", "validation/gap/gap_forced.toml", "q1",
-     ["timedomain.duration=100"], [1e-3, 1e-4, 1e-5], 1e-10),
-    ("chain3", "validation/linear/chain3.toml", "m1.x", [], [1e-3, 1e-4, 1e-5], 1e-10),
-    ("jeffcott_rub", "validation/jeffcott/jeffcott_rub.toml", "disk.x", [],
-     [1e-3, 1e-4, 1e-5], 1e-9),
+     ["timedomain.duration=100"], T4, ("duration", 1e-8)),
+    ("chain3", "validation/linear/chain3.toml", "m1.x", [], T4, ("duration", 1e-8)),
+    ("jeffcott_rub", "validation/jeffcott/jeffcott_rub.toml", "disk.x", [], T4,
+     ("duration", 1e-8)),
     ("multiblade", "validation/multiblade/multiblade.toml", "disk.x",
-     ["output.fft_channels=[\"disk.x\"]"],
-     [1e-3, 1e-4, 1e-5], 1e-9),
+     ["output.fft_channels=[\"disk.x\"]"], T4, ("duration", 1e-8)),
     # from rest (the suite seeds HB points): at 500 rad/s, inside the bistable band, the run
     # from rest lands on either orbit; 400 rad/s is below the band
-    ("seeding", "validation/seeding/jeffcott_seed.toml", "disk.x", ["speed.omega=400", "output.interval=5e-5"],
-     [1e-3, 1e-4, 1e-5], 1e-9),
-    ("liner_frozen", "validation/liner/frozen_liner.toml", "disk.x", [], [1e-3, 1e-4, 1e-5], 1e-9),
+    ("seeding", "validation/seeding/jeffcott_seed.toml", "disk.x",
+     ["speed.omega=400", "output.interval=5e-5"], T4, ("duration", 1e-8)),
+    ("liner_frozen", "validation/liner/frozen_liner.toml", "disk.x", [], T4, ("duration", 1e-8)),
     ("liner_segment", "validation/liner_segment/segment.toml", "disk.x", [],
-     [1e-3, 1e-4, 1e-5], 1e-9),
+     [1e-3, 1e-4, 1e-5], ("duration", 1e-7)),
     ("liner_lobes", "validation/liner_lobes/lobes.toml", "tip.x",
-     ["timedomain.duration=0.4"], [1e-3, 1e-4, 1e-5], 1e-8),
+     ["timedomain.duration=0.4"], T4, ("duration", 1e-8)),
     ("tip_contact", "validation/tip_contact/oval_casing.toml", "b1le.y",
-     ["timedomain.duration=0.5"], [1e-3, 1e-4, 1e-5], 1e-9),
+     ["timedomain.duration=0.5"], T4, ("duration", 1e-8)),
     # blade A's CI sweep (test_paper_blade.cpp) cut to 0.1 s: per unit step the rung blade
     # modes cost 8x-60x, so only 1e-2 .. 1e-3
     ("paper_blade_a", "data/paper/paper_blade_a.toml", "c50.y",
      ["speed.from_omega=575", "speed.to_omega=605", "speed.rate=0.05",
-      "timedomain.duration=0.1"], [1e-2, 1e-3], 1e-8),
+      "timedomain.duration=0.1"], [1e-2, 1e-3], (0, 1e-8)),
     # to 1.0 s: blade 1 rides the ramp (0.4 .. 0.8 s), drops off and rings for 0.2 s
     ("paper_rotor12_ramp", "data/paper/paper_rotor12_ramp.toml", "b01le.y",
      ["timedomain.duration=1.0", "output.fft_channels=[\"b01le.y\"]", "output.fft_start=0.85",
       "output.fft_end=1.0"],
-     [1e-2, 1e-3], 1e-7),
+     [1e-2, 1e-3], (0, 1e-7)),
 ]
 
 
@@ -111,50 +122,84 @@ def main(argv):
         else:
             names.append(a)
     cases = [c for c in CASES if not names or c[0] in names]
-    print("bench_validation_precision: default error control (error_time 0.1 s, the case's "
-          "dt_max) against error per step at ref_tol with dt_max / 4")
-    print("%-19s %8s %9s %8s %10s %11s %7s" % ("case", "tol", "steps", "CPU s", "peak err",
-                                                 "hist err", "ratio"))
+    print("bench_validation_precision: the default error control (error_time \"duration\", the "
+          "case's dt_max) against a tight reference at dt_max / 4")
+    print("%-19s %8s %9s %8s %10s %11s %9s %7s" % ("case", "tol", "steps", "CPU s", "peak err",
+                                                      "hist err", "err/tol", "ratio"))
     failures = 0
+    verdicts = []
     with tempfile.TemporaryDirectory(prefix="bench_vp_") as tmp:
-        for name, case, channel, sets, tols, ref_tol in cases:
+        for name, case, channel, sets, tols, (ref_et, ref_tol) in cases:
             try:
-                # the case's dt_max, after the suite-like overrides (the resolved case)
+                # the case's dt_max and duration, after the suite-like overrides
                 chk = subprocess.run([rubtm, os.path.join(root, case), "--check"] +
                                      sum((["--set", s] for s in sets), []),
                                      capture_output=True, text=True, check=True)
-                dt_max = float(tomllib.loads(chk.stdout)["timedomain"]["dt_max"])
-                base = sets
-                ref_sets = base + ["timedomain.error_time=0", "timedomain.tolerance=%g" % ref_tol,
+                resolved = tomllib.loads(chk.stdout)["timedomain"]
+                dt_max, duration = float(resolved["dt_max"]), float(resolved["duration"])
+                et = lambda v: "timedomain.error_time=" + ('\"duration\"' if v == "duration" else str(v))
+                ref_sets = sets + [et(ref_et), "timedomain.tolerance=%g" % ref_tol,
                                    "timedomain.dt_max=%.17g" % (dt_max / 4)]
                 t_ref, ref, ref_steps, ref_cpu = run(rubtm, root, case, channel, ref_sets,
                                                  os.path.join(tmp, name + "_ref"))
-                chk_sets = base + ["timedomain.error_time=0",
-                                   "timedomain.tolerance=%g" % (10 * ref_tol),
+                # The check: 10x the tolerance at dt_max / 2; for a reference per run, whose
+                # error asked per step stops at the marcher's floor (1e-12 of the peak), the
+                # error per step at that floor instead (another ladder, other steps): at the
+                # floor two references per run would take the same steps and agree exactly.
+                chk_et, chk_tol = (0, 1e-12) if ref_et == "duration" else (ref_et, 10 * ref_tol)
+                chk_sets = sets + [et(chk_et), "timedomain.tolerance=%g" % chk_tol,
                                    "timedomain.dt_max=%.17g" % (dt_max / 2)]
                 t2, ref2, _, _ = run(rubtm, root, case, channel, chk_sets,
                                     os.path.join(tmp, name + "_ref2"))
                 rp, rh = errors(t2, ref2, t_ref, ref)
-                print("%-19s %8s %9d %8.2f %10.1e %11.1e %7s   reference (per step %g, dt_max "
-                      "%.3g; error of the check run at 10x / 2x)" %
-                      (name, "ref", ref_steps, ref_cpu, rp, rh, "", ref_tol, dt_max / 4))
-                last = None
+                print("%-19s %8s %9d %8.2f %10.1e %11.1e %9s %7s   reference (%s %g, dt_max "
+                      "%.3g; error of the check run: %s)" %
+                      (name, "ref", ref_steps, ref_cpu, rp, rh, "", "",
+                       "per step" if ref_et == 0 else "per run", ref_tol, dt_max / 4,
+                       "per step 1e-12, dt_max / 2" if ref_et == "duration" else "10x, dt_max / 2"))
+                last, bad, last_limited, last_within, last_steps = None, [], False, False, 0
+                counted, worst = 0, 0.0
                 for tol in (tol_override or tols):
-                    s = base + ["timedomain.error_time=0.1", "timedomain.tolerance=%g" % tol]
+                    s = sets + [et("duration"), "timedomain.tolerance=%g" % tol]
                     t, x, steps, cpu = run(rubtm, root, case, channel, s,
                                            os.path.join(tmp, "%s_%g" % (name, tol)))
                     ep, eh = errors(t, x, t_ref, ref)
-                    ratio = "%.2f" % (last / eh) if last is not None and eh > 0 else ""
+                    held = steps < 1.25 * duration / dt_max
+                    ratio = last / eh if last is not None and eh > 0 else None
                     # below the check run's difference the reference may be what is measured
-                    flag = "   (below the reference check)" if eh < rh else ""
-                    print("%-19s %8.0e %9d %8.2f %10.2e %11.2e %7s%s" %
-                          (name, tol, steps, cpu, ep, eh, ratio, flag))
+                    limited = eh < rh
+                    # the error asked per step, about tolerance * (duration / steps) / duration,
+                    # at the marcher's floor: the tolerance no longer sets the step
+                    floored = tol / steps < 2e-12
+                    limited = limited or floored
+                    flag = ("   (at dt_max)" if held else "") + \
+                           ("   (at the 1e-12 per-step floor)" if floored else "") + \
+                           ("   (below the reference check)" if limited else "")
+                    print("%-19s %8.0e %9d %8.2f %10.2e %11.2e %9.2f %7s%s" %
+                          (name, tol, steps, cpu, ep, eh, eh / tol,
+                           "%.2f" % ratio if ratio is not None else "", flag))
                     sys.stdout.flush()
-                    last = eh
+                    # a decade counts when neither end is at the reference's level: it is
+                    # proportional (>= 5), or at its looser end dt_max held the step with the
+                    # error within that tolerance (then the error cannot fall in proportion)
+                    if ratio is not None and not limited and not last_limited:
+                        counted += 1
+                        unmoved = steps < 1.1 * last_steps  # dt_max or the event rules
+                        if not (ratio >= 5.0 or (unmoved and last_within)):
+                            bad.append("%g: %.2f" % (tol, ratio))
+                    if not limited:
+                        worst = max(worst, eh / tol)
+                    last, last_limited, last_within, last_steps = eh, limited, eh <= tol, steps
+                verdicts.append("%-19s %s; worst error / tolerance %.2f" % (
+                    name, "no decade above the reference's level" if counted == 0 else
+                    "%d decade(s): each proportional, or the step unmoved with the error within "
+                    "the tolerance" % counted if not bad else
+                    "NOT proportional at " + ", ".join(bad), worst))
             except (RuntimeError, subprocess.CalledProcessError) as e:
                 print("%-19s failed: %s" % (name, e))
                 failures += 1
             sys.stdout.flush()
+    print("\n".join(["verdict (decades measured against the reference):"] + verdicts))
     return 1 if failures else 0
 
 

@@ -91,7 +91,6 @@ void bind_timedomain(const TomlParams& p, CasePurpose purpose, MarcherOptions* o
   o->displacement_scale = p.number_or("displacement_scale", o->displacement_scale);
   o->dt_event = p.number_or("dt_event", o->dt_event);
   o->force_change = p.number_or("force_change", o->force_change);
-  o->error_time = p.number_or("error_time", o->error_time);
   o->locate_discontinuities = p.boolean_or("locate_discontinuities", o->locate_discontinuities);
   o->quiet_steps = at_least(p, "quiet_steps", p.integer_or("quiet_steps", o->quiet_steps), 1);
   o->omega_refresh = p.number_or("omega_refresh", o->omega_refresh);
@@ -101,6 +100,17 @@ void bind_timedomain(const TomlParams& p, CasePurpose purpose, MarcherOptions* o
   if (purpose == CasePurpose::transient || p.has("duration")) {
     *duration = p.number("duration");
     positive(p, "duration", *duration);
+  }
+  // error_time: seconds, or "duration" (the default): the tolerance then bounds the
+  // error accumulated over the whole run, the run's global error relative to the peak.
+  // Without a duration (rubhb, whose shooting uses fixed steps) the marcher's default.
+  const toml::node* et = p.node("error_time");
+  if (et != nullptr && !et->is_string()) {
+    o->error_time = p.number("error_time");
+  } else if (p.string_or("error_time", "duration") != "duration") {
+    throw p.error("error_time", "expected a time in seconds (0: error per step) or \"duration\"");
+  } else if (*duration > 0.0) {
+    o->error_time = *duration;
   }
   try {
     o->validate();
