@@ -8,10 +8,6 @@
 namespace rub {
 
 namespace {
-// The smallest weighted error asked of one step under the error per unit step (see
-// advance_to): well above the estimate's round-off, far below any tolerance in use.
-constexpr double kStepErrorFloor = 1e-12;
-
 // "1.234567e-05" style, enough digits to tell steps apart.
 std::string seconds(double t) {
   char b[32];
@@ -169,15 +165,9 @@ MarcherSummary Marcher::Impl::advance_to(double t_end, const StepObserver& on_st
       // step (its error ~ h^2, not h^3), which the event rules (dt_event,
       // force_change) bound by locating the event; scaled per unit step it would
       // drive the step to dt_min at every impact.
-      // The factor stops where the error asked of one step, tolerance / per_time, would
-      // reach the estimate's round-off (x - qa over beta h^2: ~1e-16 of |x|, whatever h):
-      // below that the estimate no longer falls with the step, and a long error_time at
-      // a tight tolerance would drive the step to dt_min.
       const bool event = new_events > 0 || force_jump;
       const double per_time =
-          opt.error_time > 0.0 && !event
-              ? std::clamp(opt.error_time / h, 1.0, std::max(1.0, opt.tolerance / kStepErrorFloor))
-              : 1.0;
+          opt.error_time > 0.0 && !event ? std::max(1.0, opt.error_time / h) : 1.0;
       const double err = per_time * error_norm(e_trial, x, qref);
       using Limit = detail::StepController::Limit;
       bool ok = true;

@@ -302,11 +302,17 @@ struct Marcher::Impl {
 
   // The weighted norm of the error estimate e at the step end x: the
   // root-mean-square (or with max_norm_error the largest) of
-  // e_i / (tolerance (|x_i| + q_ref)).
+  // e_i / (tolerance (|x_i| + q_ref)), less the estimate's own round-off: e carries
+  // error / beta times the rounding of x - qa, ~eps |x| whatever the step, so a part of
+  // e_i below 64 times that counts as none. Otherwise an error per unit step over a
+  // long error_time at a tight tolerance (an error asked of one step near round-off)
+  // would see the estimate grow as the step shrinks, and drive the step to dt_min.
   double error_norm(const Eigen::VectorXd& e, const Eigen::VectorXd& x, double qref) const {
+    const double noise = 64.0 * std::numeric_limits<double>::epsilon() * std::abs(coef.error) / coef.beta;
     double sum = 0.0, largest = 0.0;
     for (Index i = 0; i < x.size(); ++i) {
-      const double r = std::abs(e[i]) / std::max(opt.tolerance * (std::abs(x[i]) + qref), 1e-300);
+      const double w = std::abs(x[i]) + qref;
+      const double r = std::max(0.0, std::abs(e[i]) - noise * w) / std::max(opt.tolerance * w, 1e-300);
       sum += r * r;
       largest = std::max(largest, r);
     }
