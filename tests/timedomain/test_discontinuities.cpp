@@ -129,3 +129,38 @@ TEST_CASE("a speed ramp's start: the unbalance force's jump is located in time")
   CHECK_FALSE(smeared < kTolerance);
 }
 
+
+TEST_CASE("a contact that opens inside a step: the acceleration restarts after the event") {
+  // The rotor of the first case whirling at 9e-5 m, 1e-5 m inside the clearance,
+  // against a ramp of 4e-5 m: its blade starts on the ramp, in contact, and leaves
+  // the casing at the fall (a contact event, an opening), the fall here not located
+  // (locate_discontinuities = false), as with tip_contact's exact geometry. Under
+  // the error per unit step the acceleration restarts from the forces at the end
+  // of each event step (M a = F - L): the scheme's acceleration otherwise keeps a
+  // memory of the force jump (the alpha weighting) that the next steps' estimate
+  // h^2 (a1 - a), scaled by error_time / h, reads as an error falling only as h
+  // (paper_rotor12_ramp at 1e-3 over its 1 s run collapsed to dt_min at 0.8017 s;
+  // here, without the restart, 20,562 steps instead of 16,000). Checked: the run
+  // completes, the restarts are not counted as located discontinuities, and the
+  // end state agrees with a run at 1e-8 to 1e-5 of the peak.
+  const LinearModel model =
+      make_model(Eigen::Matrix2d::Identity() * 10.0, Eigen::Matrix2d::Identity() * 4.0e6);
+  CasingProfileParams ramp{.kind = ProfileKind::ramp, .angle = -0.5, .width = 1.0,
+                           .height = 4e-5, .fall = 0.0};
+  const AnnularSnub snub(AnnularSnubParams{
+      .blades = 1, .stiffness = 2e6, .clearance = 1e-4, .friction = 0.0, .profiles = {ramp}});
+  const auto schedule = constant_speed(632.0);
+  const Eigen::VectorXd q0 = Eigen::Vector2d(9e-5, 0.0);
+  const Eigen::VectorXd v0 = Eigen::Vector2d(0.0, 9e-5 * 632.0);
+  auto run = [&](double tolerance) {
+    Run r = march(model, {&snub}, *schedule, 2e-5, false, 2.5e-3, q0, v0, tolerance, 1.0);
+    INFO(r.summary.brief());
+    REQUIRE(r.summary.ok());
+    CHECK(r.summary.contact_events == 1);
+    CHECK(r.summary.discontinuities == 0);
+    return r;
+  };
+  const Run r = run(1e-6), ref = run(1e-8);
+  MESSAGE(r.summary.brief() << "; end state against 1e-8: " << difference(r, ref));
+  CHECK(difference(r, ref) < 1e-5);
+}

@@ -10,15 +10,14 @@ with); here each run sets error_time = "duration", what a case file without the 
 Printed per run: steps, CPU time (user + sys of the rubtm process), the error of the named
 output's peak (| max|x| - max|x_ref| | / max|x_ref|) and of its history (max over the output
 rows of |x - x_ref| / max|x_ref|), the history error over the tolerance, the ratio per decade,
-and whether dt_max held the step (fewer than 1.25 duration / dt_max steps) or the marcher's
-floor did (the error asked per step, about tolerance / steps, below 2e-12: the tolerance no
-longer sets the step). The reference's own error is estimated from a check run at dt_max / 2
-(10 ref_tol; for a reference per run, whose steps sit at that floor, the error per step at
-1e-12 on the other ladder): its difference from the reference; rows below it are flagged. A
-closing line per case says whether every decade
-above the reference's level is proportional (ratio >= 5) or left the step unmoved (fewer
-than 1.1x the steps: dt_max or the event rules hold it) with the looser run's error within
-its tolerance, and the worst error over the tolerance. Windows are shortened where a full run is costly
+and whether dt_max held the step (fewer than 1.25 duration / dt_max steps). The reference's
+own error is estimated from a check run at dt_max / 2 (10 ref_tol; for a reference per run,
+the error per step at 1e-12, another control on the other ladder): its difference from the
+reference; rows below it are flagged. A closing line per case says whether every decade
+above the reference's level is proportional (ratio >= 5), or its looser run sat at dt_max or
+the decade left the step unmoved (fewer than 1.1x the steps: dt_max or the event rules hold
+it) with the looser run's error within its tolerance (then the error cannot fall in
+proportion); and the worst error over the tolerance. Windows are shortened where a full run is costly
 (the `sets` of each case say how). Never asserts timings; exits non-zero only when a run
 fails.
 
@@ -142,10 +141,9 @@ def main(argv):
                                    "timedomain.dt_max=%.17g" % (dt_max / 4)]
                 t_ref, ref, ref_steps, ref_cpu = run(rubtm, root, case, channel, ref_sets,
                                                  os.path.join(tmp, name + "_ref"))
-                # The check: 10x the tolerance at dt_max / 2; for a reference per run, whose
-                # error asked per step stops at the marcher's floor (1e-12 of the peak), the
-                # error per step at that floor instead (another ladder, other steps): at the
-                # floor two references per run would take the same steps and agree exactly.
+                # The check: 10x the tolerance at dt_max / 2; for a reference per run, the
+                # error per step at 1e-12 (another control on the other ladder), so that the
+                # two do not share the per-run control's own error.
                 chk_et, chk_tol = (0, 1e-12) if ref_et == "duration" else (ref_et, 10 * ref_tol)
                 chk_sets = sets + [et(chk_et), "timedomain.tolerance=%g" % chk_tol,
                                    "timedomain.dt_max=%.17g" % (dt_max / 2)]
@@ -158,6 +156,7 @@ def main(argv):
                        "per step" if ref_et == 0 else "per run", ref_tol, dt_max / 4,
                        "per step 1e-12, dt_max / 2" if ref_et == "duration" else "10x, dt_max / 2"))
                 last, bad, last_limited, last_within, last_steps = None, [], False, False, 0
+                last_held = False
                 counted, worst = 0, 0.0
                 for tol in (tol_override or tols):
                     s = sets + [et("duration"), "timedomain.tolerance=%g" % tol]
@@ -168,12 +167,7 @@ def main(argv):
                     ratio = last / eh if last is not None and eh > 0 else None
                     # below the check run's difference the reference may be what is measured
                     limited = eh < rh
-                    # the error asked per step, about tolerance * (duration / steps) / duration,
-                    # at the marcher's floor: the tolerance no longer sets the step
-                    floored = tol / steps < 2e-12
-                    limited = limited or floored
                     flag = ("   (at dt_max)" if held else "") + \
-                           ("   (at the 1e-12 per-step floor)" if floored else "") + \
                            ("   (below the reference check)" if limited else "")
                     print("%-19s %8.0e %9d %8.2f %10.2e %11.2e %9.2f %7s%s" %
                           (name, tol, steps, cpu, ep, eh, eh / tol,
@@ -185,16 +179,18 @@ def main(argv):
                     if ratio is not None and not limited and not last_limited:
                         counted += 1
                         unmoved = steps < 1.1 * last_steps  # dt_max or the event rules
-                        if not (ratio >= 5.0 or (unmoved and last_within)):
+                        if not (ratio >= 5.0 or ((unmoved or last_held) and last_within)):
                             bad.append("%g: %.2f" % (tol, ratio))
                     if not limited:
                         worst = max(worst, eh / tol)
                     last, last_limited, last_within, last_steps = eh, limited, eh <= tol, steps
-                verdicts.append("%-19s %s; worst error / tolerance %.2f" % (
+                    last_held = held
+                verdicts.append("%-19s %s; worst error / tolerance %s" % (
                     name, "no decade above the reference's level" if counted == 0 else
-                    "%d decade(s): each proportional, or the step unmoved with the error within "
-                    "the tolerance" % counted if not bad else
-                    "NOT proportional at " + ", ".join(bad), worst))
+                    "%d decade(s): each proportional, or its looser run held at dt_max or the "
+                    "step unmoved with the error within the tolerance" % counted if not bad else
+                    "NOT proportional at " + ", ".join(bad),
+                    "%.2f" % worst if worst > 0 else "- (every row at the reference's level)"))
             except (RuntimeError, subprocess.CalledProcessError) as e:
                 print("%-19s failed: %s" % (name, e))
                 failures += 1

@@ -200,6 +200,17 @@ MarcherSummary Marcher::Impl::advance_to(double t_end, const StepObserver& on_st
       std::string message;
       if (restart_past(jump, &message) == Status::fatal)
         return finish("element failure", message + " at t = " + seconds(jump));
+    } else if (opt.adaptive && opt.error_time > 0.0 && (new_events > 0 || force_jump)) {
+      // After a step in which a contact opened or closed or a force jumped, the
+      // scheme's acceleration keeps a memory of the jump (the alpha weighting of
+      // a_n and F_n) that the next steps' estimate h^2 (a1 - a) reads as an error
+      // independent of h; per unit step (x error_time / h) that drove the step to
+      // dt_min just after a blade left a casing ramp (paper_rotor12_ramp). The
+      // acceleration restarts from the forces at the step end, M a = F - L, as at
+      // a located discontinuity.
+      std::string message;
+      if (restart_at(instant, &message, false) == Status::fatal)
+        return finish("element failure", message + " at t = " + seconds(t));
     }
     if (stop && stop->load()) return finish("interrupted", "stopped at t = " + seconds(t));
   }

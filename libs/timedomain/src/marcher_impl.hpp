@@ -157,8 +157,9 @@ struct Marcher::Impl {
   // Restarts the committed forces and the acceleration at a located
   // discontinuity: the forces on its far side (evaluated at `right`) with the
   // state q, v unchanged, M a = F - L again, as at set_state(). The step that
-  // follows then integrates the new force law from its start.
-  Status restart_at(const Instant& right, std::string* message) {
+  // follows then integrates the new force law from its start. located = false:
+  // the restart after a step with a contact event (advance_to), not counted.
+  Status restart_at(const Instant& right, std::string* message, bool located = true) {
     const Step step{right, right};
     if (const Status st = start_forces(right, message); st != Status::ok) return st;
     for (ElementSlot& e : slots) {
@@ -170,7 +171,7 @@ struct Marcher::Impl {
     contacts->judge(step);
     contacts->commit(true);
     controller.set_hint(contacts->step_hint(step));
-    ++restarts;
+    if (located) ++restarts;
     return Status::ok;
   }
 
