@@ -305,11 +305,11 @@ struct Marcher::Impl {
   // root-mean-square (or with max_norm_error the largest) of
   // e_i / (tolerance (|x_i| + q_ref)), less the estimate's own round-off: e carries
   // error / beta times the rounding of x - qa, ~eps |x| whatever the step, so a part of
-  // e_i below 64 times that counts as none. Otherwise an error per unit step over a
+  // e_i below 16 times that counts as none. Otherwise an error per unit step over a
   // long error_time at a tight tolerance (an error asked of one step near round-off)
   // would see the estimate grow as the step shrinks, and drive the step to dt_min.
   double error_norm(const Eigen::VectorXd& e, const Eigen::VectorXd& x, double qref) const {
-    const double noise = 64.0 * std::numeric_limits<double>::epsilon() * std::abs(coef.error) / coef.beta;
+    const double noise = 16.0 * std::numeric_limits<double>::epsilon() * std::abs(coef.error) / coef.beta;
     double sum = 0.0, largest = 0.0;
     for (Index i = 0; i < x.size(); ++i) {
       const double w = std::abs(x[i]) + qref;
