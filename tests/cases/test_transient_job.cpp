@@ -458,8 +458,11 @@ TEST_CASE("rubtm shows progress on a terminal, and not with --quiet") {
     const pid_t pid = forkpty(&master, nullptr, nullptr, nullptr);
     REQUIRE(pid >= 0);
     if (pid == 0) {
+      // A run of a few seconds, long enough for the progress line: the error per 0.1 s
+      // (over the default error_time, the whole 3000 s, it takes ten times as long).
       std::vector<std::string> args = {RUB_RUBTM, (d / "case.toml").string(), "-o",
-                                        (d / "out").string(), "--set", "timedomain.duration=3000"};
+                                        (d / "out").string(), "--set", "timedomain.duration=3000",
+                                        "--set", "timedomain.error_time=0.1"};
       if (quiet) args.push_back("--quiet");
       std::vector<char*> argv;
       for (auto& x : args) argv.push_back(x.data());
