@@ -90,7 +90,12 @@ struct MarcherOptions {
   // h^2 ~ tolerance and the global error of a run falls in proportion to the
   // tolerance (a step's local error ~ h^3 adds up over duration / h steps);
   // 0: error per step (the step follows h^3 ~ tolerance and the global error
-  // tolerance^(2/3), until dt_max caps the step).
+  // tolerance^(2/3), until dt_max caps the step). Case files default to the run's
+  // duration (`error_time = "duration"`: the tolerance bounds the run's global error);
+  // 0.1 s is the library's default for a march whose length it does not know. With
+  // error_time > 0, a step with a contact event or a force jump restarts the
+  // acceleration at its end (M a = F - L); the weighted error always leaves out the
+  // estimate's own round-off (marcher_impl.hpp, error_norm).
   double error_time = 0.1;   // s
   // Discontinuities in time (issue 16 item 6): the times and rotor angles that
   // elements (the Discontinuities capability: casing profiles' sharp edges, table
