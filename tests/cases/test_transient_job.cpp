@@ -157,7 +157,12 @@ TEST_CASE("history.csv: rows at k * interval, against the closed form, independe
   for (const char* key : {"wall_time_s", "rejected_steps", "newton_iterations", "factorizations",
                           "\"title\": \"linear oscillator\"", "case_file", "version"})
     CHECK(s.find(key) != std::string::npos);
+  // The step control used: error_time defaults to the run's duration (1 s), in seconds here
+  // and as "duration" in case.toml.
+  CHECK(s.find("\"error_control\": {\"adaptive\": true, \"tolerance\": 1e-09, \"error_time\": 1,") !=
+        std::string::npos);
   CHECK(slurp(d / "out/case.toml") == c.resolved);
+  CHECK(c.resolved.find("error_time = \"duration\"") != std::string::npos);
 }
 
 TEST_CASE("an interrupted run restarts to the same result as an uninterrupted one") {
