@@ -54,6 +54,25 @@ Run march(const LinearModel& model, const std::vector<const Element*>& elements,
 
 double difference(const Run& a, const Run& b) { return (a.q - b.q).head(2).norm() / b.peak; }
 
+// A rotor (10 kg, 4e6 N/m: 100 Hz) with one blade of an annular snub (2e6 N/m,
+// clearance 1e-4 m) against a casing ramp of `height` over -0.5 .. 0.5 rad that
+// falls back vertically, whirling at radius r0 at 632 rad/s (its natural
+// frequency) with the rotor speed.
+struct RampRotor {
+  explicit RampRotor(double height, double r0)
+      : snub(AnnularSnubParams{.blades = 1, .stiffness = 2e6, .clearance = 1e-4, .friction = 0.0,
+                               .profiles = {CasingProfileParams{.kind = ProfileKind::ramp,
+                                                                .angle = -0.5, .width = 1.0,
+                                                                .height = height, .fall = 0.0}}}),
+        q0(Eigen::Vector2d(r0, 0.0)),
+        v0(Eigen::Vector2d(0.0, r0 * 632.0)) {}
+  LinearModel model =
+      make_model(Eigen::Matrix2d::Identity() * 10.0, Eigen::Matrix2d::Identity() * 4.0e6);
+  AnnularSnub snub;
+  std::unique_ptr<SpeedSchedule> schedule = constant_speed(632.0);
+  Eigen::VectorXd q0, v0;
+};
+
 }  // namespace
 
 TEST_CASE("a casing ramp's vertical fall: the result does not depend on dt_max") {
@@ -68,18 +87,11 @@ TEST_CASE("a casing ramp's vertical fall: the result does not depend on dt_max")
   // force that is neither side's, by an amount that depends on where the fall
   // lands in it, i.e. on dt_max; with location the only dependence is the
   // integration error, O(dt_max^2) (2.4e-5 here).
-  const LinearModel model =
-      make_model(Eigen::Matrix2d::Identity() * 10.0, Eigen::Matrix2d::Identity() * 4.0e6);
-  CasingProfileParams ramp{.kind = ProfileKind::ramp, .angle = -0.5, .width = 1.0,
-                           .height = 2e-5, .fall = 0.0};
-  const AnnularSnub snub(AnnularSnubParams{
-      .blades = 1, .stiffness = 2e6, .clearance = 1e-4, .friction = 0.0, .profiles = {ramp}});
-  const auto schedule = constant_speed(632.0);
-  const Eigen::VectorXd q0 = Eigen::Vector2d(1.3e-4, 0.0);
-  const Eigen::VectorXd v0 = Eigen::Vector2d(0.0, 1.3e-4 * 632.0);
+  const RampRotor rig(2e-5, 1.3e-4);
   const double t_end = 2.5e-3;  // the fall and 1.7 ms past it
   auto run = [&](double dt_max, bool locate) {
-    Run r = march(model, {&snub}, *schedule, dt_max, locate, t_end, q0, v0, 1e-3, 0.0);
+    Run r = march(rig.model, {&rig.snub}, *rig.schedule, dt_max, locate, t_end, rig.q0, rig.v0, 1e-3,
+                  0.0);
     INFO(r.summary.brief());
     REQUIRE(r.summary.ok());
     CHECK(r.summary.contact_events == 0);
@@ -129,7 +141,6 @@ TEST_CASE("a speed ramp's start: the unbalance force's jump is located in time")
   CHECK_FALSE(smeared < kTolerance);
 }
 
-
 TEST_CASE("a contact that opens inside a step: the acceleration restarts after the event") {
   // The rotor of the first case whirling at 9e-5 m, 1e-5 m inside the clearance,
   // against a ramp of 4e-5 m: its blade starts on the ramp, in contact, and leaves
@@ -141,19 +152,13 @@ TEST_CASE("a contact that opens inside a step: the acceleration restarts after t
   // h^2 (a1 - a), scaled by error_time / h, reads as an error falling only as h
   // (paper_rotor12_ramp at 1e-3 over its 1 s run collapsed to dt_min at 0.8017 s;
   // here, without the restart, 20,562 steps instead of 16,000). Checked: the run
-  // completes, the restarts are not counted as located discontinuities, and the
-  // end state agrees with a run at 1e-8 to 1e-5 of the peak.
-  const LinearModel model =
-      make_model(Eigen::Matrix2d::Identity() * 10.0, Eigen::Matrix2d::Identity() * 4.0e6);
-  CasingProfileParams ramp{.kind = ProfileKind::ramp, .angle = -0.5, .width = 1.0,
-                           .height = 4e-5, .fall = 0.0};
-  const AnnularSnub snub(AnnularSnubParams{
-      .blades = 1, .stiffness = 2e6, .clearance = 1e-4, .friction = 0.0, .profiles = {ramp}});
-  const auto schedule = constant_speed(632.0);
-  const Eigen::VectorXd q0 = Eigen::Vector2d(9e-5, 0.0);
-  const Eigen::VectorXd v0 = Eigen::Vector2d(0.0, 9e-5 * 632.0);
+  // completes in fewer than 18,000 steps (what fails without the restart), nothing
+  // is counted as a located discontinuity, and the end state agrees with a run at
+  // 1e-8 to 1e-5 of the peak.
+  const RampRotor rig(4e-5, 9e-5);
   auto run = [&](double tolerance) {
-    Run r = march(model, {&snub}, *schedule, 2e-5, false, 2.5e-3, q0, v0, tolerance, 1.0);
+    Run r = march(rig.model, {&rig.snub}, *rig.schedule, 2e-5, false, 2.5e-3, rig.q0, rig.v0,
+                  tolerance, 1.0);
     INFO(r.summary.brief());
     REQUIRE(r.summary.ok());
     CHECK(r.summary.contact_events == 1);
@@ -161,6 +166,7 @@ TEST_CASE("a contact that opens inside a step: the acceleration restarts after t
     return r;
   };
   const Run r = run(1e-6), ref = run(1e-8);
+  CHECK(r.summary.steps < 18000);
   MESSAGE(r.summary.brief() << "; end state against 1e-8: " << difference(r, ref));
   CHECK(difference(r, ref) < 1e-5);
 }

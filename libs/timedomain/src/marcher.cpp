@@ -208,9 +208,7 @@ MarcherSummary Marcher::Impl::advance_to(double t_end, const StepObserver& on_st
       // dt_min just after a blade left a casing ramp (paper_rotor12_ramp). The
       // acceleration restarts from the forces at the step end, M a = F - L, as at
       // a located discontinuity.
-      std::string message;
-      if (restart_at(instant, &message, false) == Status::fatal)
-        return finish("element failure", message + " at t = " + seconds(t));
+      restart_acceleration();
     }
     if (stop && stop->load()) return finish("interrupted", "stopped at t = " + seconds(t));
   }

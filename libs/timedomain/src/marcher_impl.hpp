@@ -157,9 +157,8 @@ struct Marcher::Impl {
   // Restarts the committed forces and the acceleration at a located
   // discontinuity: the forces on its far side (evaluated at `right`) with the
   // state q, v unchanged, M a = F - L again, as at set_state(). The step that
-  // follows then integrates the new force law from its start. located = false:
-  // the restart after a step with a contact event (advance_to), not counted.
-  Status restart_at(const Instant& right, std::string* message, bool located = true) {
+  // follows then integrates the new force law from its start.
+  Status restart_at(const Instant& right, std::string* message) {
     const Step step{right, right};
     if (const Status st = start_forces(right, message); st != Status::ok) return st;
     for (ElementSlot& e : slots) {
@@ -171,7 +170,7 @@ struct Marcher::Impl {
     contacts->judge(step);
     contacts->commit(true);
     controller.set_hint(contacts->step_hint(step));
-    if (located) ++restarts;
+    ++restarts;
     return Status::ok;
   }
 
@@ -182,6 +181,14 @@ struct Marcher::Impl {
     const Status st = restart_at(schedule.at(right), message);
     if (st != Status::fatal) passed = right;
     return st;
+  }
+
+  // The acceleration from the committed forces at the step end, M a = F - L (the
+  // forces accept() committed: no element is evaluated again), in place of the
+  // scheme's, which keeps a memory of a force jump inside the step (advance_to).
+  void restart_acceleration() {
+    settle_linear_force();
+    a = mass_ldlt.solve(f_c - l_c);
   }
 
   void reset_histories() {
