@@ -37,6 +37,7 @@ struct LinerDrive {
   bool newton_and_rejections = false;  // evaluate each step 3 times, reject every 7th once
   std::function<double(double t, double phi)> incursion;  // e_free, m
   std::function<bool(double phi)> record;  // where peak loads count (null: everywhere)
+  std::vector<double> initial_wear;        // per cell, m (empty: a fresh liner)
 };
 
 inline double blade_angle(const LinerDrive& d, int k, int blades, double t) {
@@ -47,6 +48,7 @@ inline LinerRun run_liner(const LinerTrack& track, const RadialLaw& law, const L
   const int n = track.params().blades;
   LinerRun out;
   LinerTrackState committed = track.initial_state(), trial = track.initial_state();
+  if (!d.initial_wear.empty()) committed.set_wear(d.initial_wear);
   std::vector<BladeLawState> law_c(static_cast<std::size_t>(n)), law_t = law_c;
   const double t_rev = kTwoPi / std::abs(d.omega);
   double t = 0.0;

@@ -388,3 +388,34 @@ TEST_CASE("bad parameters: fewer than 2 cells per blade, a negative depth") {
   p.depth = -1e-3;
   CHECK_THROWS_AS(LinerTrack{p}, InputError);
 }
+
+TEST_CASE(
+    "a liner that cannot be cut is not cut where the tip crosses into a more worn cell (the depths "
+    "of a crossing step against each portion's own cell)") {
+  // A blade far softer than the liner's threshold (1e6 N, never reached): the tip rides the
+  // surface, z = w in every cell, and nothing may be cut. Cells 2-3 start 10 um worn; the
+  // constant incursion 20 um presses the tip into every cell. The steps (0.45 of a transit)
+  // never end on a cell edge. Interpolating z across a crossing, from the depth against the
+  // cell left to that against the cell entered, cut the cell before a step up and the one
+  // after a step down by up to dw l / 2 (2.2e-6 m here; 2.5e-7 m measured).
+  LinerTrackParams p = base_params(8, 1);
+  p.cut = CutLaw::linear(1e6, 1e7);
+  const LinerTrack track(p);
+  const LinearPenaltyLaw law(1e8);
+  LinerDrive d;
+  d.omega = 100.0;
+  d.duration = kTwoPi / d.omega;
+  d.dt = 0.45 * track.cell_width() / d.omega;
+  d.phase = 0.1 * track.cell_width();
+  d.incursion = [](double, double) { return 2e-5; };
+  d.initial_wear = {0.0, 0.0, 1e-5, 1e-5, 0.0, 0.0, 0.0, 0.0};
+  const LinerRun run = run_liner(track, law, d);
+  REQUIRE_FALSE(run.retried);
+  double worst = 0.0;
+  for (int m = 0; m < track.cells(); ++m)
+    worst = std::max(worst, std::abs(run.map[static_cast<std::size_t>(m)] -
+                                     d.initial_wear[static_cast<std::size_t>(m)]));
+  MESSAGE("largest change of the wear: ", worst, " m");
+  CHECK(worst < 1e-18);  // m: none (the former blend cut 2.5e-7 m here)
+  CHECK(run.volume == 0.0);
+}

@@ -9,6 +9,7 @@ rub_add_test(test_tolerance_proportionality SOURCES test_tolerance_proportionali
              LIBS rub::cases TIMEOUT 300)
 target_compile_definitions(test_tolerance_proportionality PRIVATE
   RUB_PAPER_ROTOR_DIR="${PROJECT_SOURCE_DIR}/data/models/paper_rotor"
-  RUB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/data/examples")
+  RUB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/data/examples"
+  RUB_VALIDATION_DIR="${PROJECT_SOURCE_DIR}/validation")
 rub_add_test(test_discontinuities SOURCES test_discontinuities.cpp LIBS rub::timedomain)
 rub_add_test(test_linear_propagator SOURCES test_linear_propagator.cpp LIBS rub::timedomain)

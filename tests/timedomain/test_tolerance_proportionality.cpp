@@ -15,6 +15,15 @@
 // history error of q1 stays within the tolerance at 1e-3, 1e-4 and 1e-5 and
 // falls by at least 5 per decade. With the former default (error_time 0.1 s) the
 // step stayed at dt_max and the error at 2e-4 .. 2e-3 whatever the tolerance.
+//
+// The liner suites' rubs under the default control (validation/liner_segment: three
+// rigid blades cutting an advancing segment, 2 revolutions; validation/liner_lobes: a
+// modal blade striking a high spot at resonance, 0.4 s): against a run at 1e-8 with
+// dt_max / 4, the history error stays within 3x the tolerance at 1e-3 .. 1e-5 and
+// falls by at least 5 per decade. Before the crossing steps' depths were solved
+// against each portion's own cell, the contact events judged per unit step and the
+// weights' floor |a0| / omega^2 kept to the first radian, the segment's error was
+// 10-80x the tolerance and the lobes' 22x at 1e-4 (the step at dt_max).
 
 #include <doctest/doctest.h>
 
@@ -70,6 +79,45 @@ TEST_CASE("on long lightly damped runs the default control keeps the error withi
       MESSAGE(std::string(name) << " tolerance " << tolerance << ": " << r.summary.steps << " steps, history error "
                    << e.history << ", peak error " << e.peak);
       CHECK(e.history <= tolerance);
+      if (last > 0.0) CHECK(last / e.history >= 5.0);
+      last = e.history;
+    }
+  }
+}
+
+TEST_CASE("the liner suites' rubs under the default control: the error follows the tolerance") {
+  struct Suite {
+    const char* file;
+    const char* channel;
+    double duration, interval;
+  };
+  // liner_segment over 2 of its 10 revolutions, liner_lobes over 0.4 of its 1.6 s.
+  for (const Suite& s : {Suite{"liner_segment/segment.toml", "disk.x", 0.06283185307179587, 2e-5},
+                         Suite{"liner_lobes/lobes.toml", "tip.x", 0.4, 5e-5}}) {
+    CAPTURE(s.file);
+    LoadOptions lo;
+    lo.overrides = {"timedomain.error_time=\"duration\"",
+                    "timedomain.duration=" + std::to_string(s.duration)};
+    const Case c = load_case(std::string(RUB_VALIDATION_DIR) + "/" + s.file, lo);
+    REQUIRE(c.timedomain.error_time == doctest::Approx(s.duration));
+    auto run = [&](double tolerance, double dt_max) {
+      MarcherOptions o = c.timedomain;
+      o.tolerance = tolerance;
+      o.dt_max = dt_max;
+      bench::SampledRun r = bench::sampled_run(c, o, s.duration, s.channel, s.interval);
+      INFO(r.summary.brief());
+      REQUIRE(r.summary.ok());
+      return r;
+    };
+    const bench::SampledRun ref = run(1e-8, c.timedomain.dt_max / 4);
+    CHECK(ref.summary.contact_events > 0);
+    double last = 0.0;
+    for (double tolerance : {1e-3, 1e-4, 1e-5}) {
+      const bench::SampledRun r = run(tolerance, c.timedomain.dt_max);
+      const bench::RunError e = bench::run_error(r, ref);
+      MESSAGE(std::string(s.file) << " tolerance " << tolerance << ": " << r.summary.steps << " steps, history error "
+                     << e.history << ", peak error " << e.peak);
+      CHECK(e.history <= 3.0 * tolerance);
       if (last > 0.0) CHECK(last / e.history >= 5.0);
       last = e.history;
     }

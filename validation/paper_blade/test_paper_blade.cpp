@@ -31,6 +31,7 @@ namespace {
 
 constexpr double kFrom = 575.0, kTo = 605.0, kRate = 0.05, kDuration = 1.03;
 constexpr double kSpot = 0.0, kSpotHalf = 0.05;  // the high spot: angle 0, width 0.1 rad
+constexpr double kLinerDepth = 1e-3;              // m: every track's d0 (paper_blade_a.toml)
 const std::string kCase = "paper_blade_a.toml";
 
 // The step control of every run: the error per step at 1e-3 (error_time 0), as
@@ -230,9 +231,12 @@ TEST_CASE("all three snubs, high spot at MC: density to the onset of instability
   double deepest = 0.0;
   for (const auto& m : wear_mc) deepest = std::max(deepest, max_wear(m));
   claim("18d", "growth until the first cell is consumed (w = d0)",
-        fmt("deepest MC wear %.3g um of the 1000 um liner: the growth stops at %.2f rad/s and collapses "
-            "before any cell is consumed (amplitude stiffening outruns the 5 %%/s sweep)",
-            1e6 * deepest, pa.omega),
+        deepest >= 0.999e-3
+            ? fmt("deepest MC wear %.3g um of the 1000 um liner: cells consumed; the peak at %.2f rad/s",
+                  1e6 * deepest, pa.omega)
+            : fmt("deepest MC wear %.3g um of the 1000 um liner: the growth stops at %.2f rad/s and collapses "
+                  "before any cell is consumed (amplitude stiffening outruns the 5 %%/s sweep)",
+                  1e6 * deepest, pa.omega),
         deepest >= 0.999e-3);
 
   // Fig 19: MC contact first (one pulse per pass on the high spot), TE intermittent
@@ -278,25 +282,8 @@ TEST_CASE("the wear map (Fig 20): lobes = response / rotation frequency, phase a
   const Table h = read_table(dir / "history.csv");
   const Revolutions r = revolutions(h, "c50.y");
   const Peak p = peak(r);
-  // The response frequency over the growth: zero crossings of c50.y over the 0.2 s before the peak.
-  double f_resp = 0.0, f_rot = 0.0;
-  {
-    const auto &t = h["t"], &y = h["c50.y"], &w = h["omega"];
-    std::vector<double> ups;
-    double wsum = 0.0;
-    size_t n = 0;
-    for (size_t j = 1; j < t.size(); ++j) {
-      if (t[j] < p.t - 0.2 || t[j] > p.t) continue;
-      wsum += w[j], ++n;
-      if (y[j - 1] < 0.0 && y[j] >= 0.0) ups.push_back(t[j - 1] - y[j - 1] * (t[j] - t[j - 1]) / (y[j] - y[j - 1]));
-    }
-    REQUIRE(ups.size() > 10);
-    f_resp = double(ups.size() - 1) / (ups.back() - ups.front());
-    f_rot = wsum / double(n) / (2 * std::numbers::pi);
-  }
   const auto mc = read_wear(dir / "wear.csv", 1), te = read_wear(dir / "wear.csv", 3);
   REQUIRE(mc.size() > 10);
-  // The snapshot closest before the peak; the high-spot cells masked (its own cut).
   auto masked = [](WearMap m) {
     double sum = 0.0;
     size_t n = 0;
@@ -306,20 +293,42 @@ TEST_CASE("the wear map (Fig 20): lobes = response / rotation frequency, phase a
       if (std::abs(std::remainder(m.angle[j] - kSpot, 2 * std::numbers::pi)) <= 2 * kSpotHalf) m.wear[j] = sum / double(n);
     return m;
   };
+  // The growth's map: the last snapshot before the peak whose deepest cell (MC and TE) is
+  // still under a tenth of the liner's depth. Past it the amplitude runs away, cells are
+  // consumed and the map is reshaped by the run-away's own, stiffened frequency (the peak is
+  // sensitive to the step: per step 1e-3 and 1e-4 give 4.4e-2 and 5.3e-3 m, while over the
+  // growth to 1.2 s they agree within 25 %). The high-spot cells are masked (its own cut).
   size_t at = 0;
   for (size_t i = 0; i < mc.size(); ++i)
-    if (mc[i].t <= p.t) at = i;
+    if (mc[i].t <= p.t && max_wear(mc[i]) < 0.1 * kLinerDepth && max_wear(te[i]) < 0.1 * kLinerDepth) at = i;
+  const double t_map = mc[at].t;
+  // The response frequency over the growth: zero crossings of c50.y over the 0.2 s before the map.
+  double f_resp = 0.0, f_rot = 0.0;
+  {
+    const auto &t = h["t"], &y = h["c50.y"], &w = h["omega"];
+    std::vector<double> ups;
+    double wsum = 0.0;
+    size_t n = 0;
+    for (size_t j = 1; j < t.size(); ++j) {
+      if (t[j] < t_map - 0.2 || t[j] > t_map) continue;
+      wsum += w[j], ++n;
+      if (y[j - 1] < 0.0 && y[j] >= 0.0) ups.push_back(t[j - 1] - y[j - 1] * (t[j] - t[j - 1]) / (y[j] - y[j - 1]));
+    }
+    REQUIRE(ups.size() > 10);
+    f_resp = double(ups.size() - 1) / (ups.back() - ups.front());
+    f_rot = wsum / double(n) / (2 * std::numbers::pi);
+  }
   const WearMap m_mc = masked(mc[at]), m_te = masked(te[at]);
   const int lobes_mc = dominant_lobes(m_mc), lobes_te = dominant_lobes(m_te);
   const double ratio = f_resp / f_rot;
   std::cout << "paper_blade: wear at t = " << mc[at].t << " s: lobes MC " << lobes_mc << ", TE " << lobes_te
             << "; response " << f_resp << " Hz / rotation " << f_rot << " Hz = " << ratio << "\n";
   const bool lobes_ok = lobes_mc == 6 && lobes_te == 6 && std::abs(ratio - 6.0) < 0.1;
-  // (the ratio is that of the last 0.2 s before the peak, where the wipeout stiffening
-  // has raised the response above 6 x rotation: the lobes are the rounded ratio)
+  // (the ratio is that of the 0.2 s before the map, where the wipeout stiffening has
+  // raised the response above 6 x rotation: the lobes are the rounded ratio)
   claim("20a", "6 lobes = response frequency / rotation frequency",
         fmt("lobes MC %.0f, TE %.0f; response / rotation %.3f (%.1f Hz", lobes_mc, lobes_te, ratio, f_resp) +
-            fmt(" / %.2f Hz over the 0.2 s before the peak)", f_rot),
+            fmt(" / %.2f Hz over the 0.2 s before the map at %.2f s)", f_rot, t_map),
         lobes_ok);
   CHECK(lobes_mc == 6);
   CHECK(lobes_te == 6);
@@ -327,7 +336,9 @@ TEST_CASE("the wear map (Fig 20): lobes = response / rotation frequency, phase a
   // The lobes' angle phi0 = -arg(c6)/6 in successive snapshots of the growth: it advances.
   std::vector<double> phase;
   std::vector<double> times;
-  for (size_t i = 0; i <= at; ++i) {
+  // Over the 0.4 s before the peak (through the run-away, as in the paper's Fig 20): over
+  // the growth alone, to the map above, the angle stays within 1e-3 rad (locked to the high spot).
+  for (size_t i = 0; i < mc.size() && mc[i].t <= p.t; ++i) {
     if (mc[i].t < p.t - 0.4) continue;
     const auto c = wear_harmonic(masked(te[i]), 6);
     double ph = -std::arg(c) / 6.0;

@@ -53,11 +53,12 @@ void LinerTrackState::save(std::vector<double>* out) const {
     out->push_back(c.xi);
     out->push_back(c.depth);
     out->push_back(c.pending);
+    out->push_back(c.incursion);
     out->push_back(static_cast<double>(c.regime));
   }
 }
 
-std::size_t LinerTrackState::saved_size() const { return wear_.size() + 1 + 5 * cursors_.size(); }
+std::size_t LinerTrackState::saved_size() const { return wear_.size() + 1 + 6 * cursors_.size(); }
 
 void LinerTrackState::load(std::span<const double> in, std::size_t* used) {
   RUB_DEMAND(in.size() >= saved_size(), "a liner track checkpoint of the wrong size");
@@ -69,6 +70,7 @@ void LinerTrackState::load(std::span<const double> in, std::size_t* used) {
     c.xi = in[k++];
     c.depth = in[k++];
     c.pending = in[k++];
+    c.incursion = in[k++];
     c.regime = static_cast<LinerRegime>(static_cast<int>(in[k++]));
   }
   *used = k;
@@ -191,6 +193,18 @@ double LinerTrack::portion_cut(double z_a, double z_b, double length, double w) 
   return mean * length;
 }
 
+Status LinerTrack::raw_depth(double ez, double w, const RadialLaw& law,
+                             const BladeLawState& state, double omega, double* z) const {
+  if (p_.wipeout_only) {
+    *z = ez;
+    return Status::ok;
+  }
+  LoadBalance b;
+  const Status st = solve_load_balance(law, state, omega, p_.cut, ez - w, p_.depth - w, &b);
+  *z = ez - b.compression;
+  return st;
+}
+
 Status LinerTrack::evaluate_point(int blade, double e_free, double phi, double omega,
                                   const RadialLaw& law, const BladeLawState& law_committed,
                                   const LinerTrackState& committed, LinerPointResult* out,
@@ -253,7 +267,7 @@ Status LinerTrack::evaluate_point(int blade, double e_free, double phi, double o
   }
 
   const LinerCursor& c = committed.cursors_[static_cast<std::size_t>(blade)];
-  LinerCursor next{s.cell, s.xi, z1, 0.0, p_.wipeout_only ? b.regime : raw.regime};
+  LinerCursor next{s.cell, s.xi, z1, 0.0, ez, p_.wipeout_only ? b.regime : raw.regime};
   // Cells committed this step (at most one in contact; see the skip rule).
   int commit_cell = -1;
   double commit_cut = 0.0;
@@ -272,12 +286,22 @@ Status LinerTrack::evaluate_point(int blade, double e_free, double phi, double o
       } else {
         int offset = 0;
         double ua = u0;
-        const auto z_at = [&](double u) { return c.depth + (z1 - c.depth) * (u - u0) / (u1 - u0); };
+        // Each portion's depths against its own cell: the cursor's at u0, z1 at u1, and
+        // at a cell edge a solve at the interpolated incursion.
+        const auto depth_at = [&](double u, double w, double* z) {
+          if (u == u0) return *z = c.depth, Status::ok;
+          if (u == u1) return *z = z1, Status::ok;
+          const double e = c.incursion + (ez - c.incursion) * (u - u0) / (u1 - u0);
+          return raw_depth(e, w, law, law_committed, omega, z);
+        };
         while (true) {
           const double ub = dir > 0 ? std::min(u1, offset + 1.0) : std::max(u1, double(offset));
           const int m = ((c.cell + offset) % n_c + n_c) % n_c;
-          const double a =
-              portion_cut(z_at(ua), z_at(ub), std::abs(ub - ua), wear[static_cast<std::size_t>(m)]);
+          const double wm = wear[static_cast<std::size_t>(m)];
+          double za = 0.0, zb = 0.0;
+          if (Status st = depth_at(ua, wm, &za); st != Status::ok) return st;
+          if (Status st = depth_at(ub, wm, &zb); st != Status::ok) return st;
+          const double a = portion_cut(za, zb, std::abs(ub - ua), wm);
           if (far && a > 0.0) return Status::retry;  // a cell skipped by a point in contact
           if (offset == 0)
             pending += a;

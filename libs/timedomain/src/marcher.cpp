@@ -157,17 +157,19 @@ MarcherSummary Marcher::Impl::advance_to(double t_end, const StepObserver& on_st
     if (!opt.adaptive) e_trial = (ca_scale * h * h) * (a1 - a);
     if (opt.adaptive) {
       const double qref =
-          std::max({opt.displacement_scale, peak_q, error_floor, x.lpNorm<Eigen::Infinity>()});
+          std::max({opt.displacement_scale, peak_q, floor_at(t), x.lpNorm<Eigen::Infinity>()});
       e_trial = (ca_scale * h * h) * (a1 - a);
-      // Error per unit step: the local error scaled to error_time of simulated time.
-      // Not in a step where a contact point opens or closes or a non-smooth force
-      // jumps: there the estimate measures the jump of the contact force inside the
-      // step (its error ~ h^2, not h^3), which the event rules (dt_event,
-      // force_change) bound by locating the event; scaled per unit step it would
-      // drive the step to dt_min at every impact.
-      const bool event = new_events > 0 || force_jump;
+      // Error per unit step: the local error scaled to error_time of simulated time,
+      // in a step where a contact point opens or closes too: a contact force is
+      // continuous there (a kink inside the step), so the estimate still falls as
+      // h^3, and judged per step the event steps' error, held only by dt_event,
+      // did not follow the tolerance (liner_segment: 4.2e-5 at 1e-4 and 1e-5 alike,
+      // 2.5e-6 at 1e-5 with dt_event / 4). Not in a step where a non-smooth force
+      // jumps (force_change): there the estimate measures the jump itself (~ h^2),
+      // which dt_event bounds; scaled per unit step it would drive the step to
+      // dt_min at every jump.
       const double per_time =
-          opt.error_time > 0.0 && !event ? std::max(1.0, opt.error_time / h) : 1.0;
+          opt.error_time > 0.0 && !force_jump ? std::max(1.0, opt.error_time / h) : 1.0;
       const double err = per_time * error_norm(e_trial, x, qref);
       using Limit = detail::StepController::Limit;
       bool ok = true;

@@ -6,7 +6,7 @@
 namespace rub {
 
 namespace {
-constexpr double kCheckpointVersion = 3.0;
+constexpr double kCheckpointVersion = 4.0;
 void put(std::vector<double>& out, const Eigen::VectorXd& x) {
   out.insert(out.end(), x.data(), x.data() + x.size());
 }
@@ -26,7 +26,8 @@ std::vector<double> Marcher::save() const {
   for (const Eigen::VectorXd* x : {&m.q, &m.v, &m.a, lc, &m.f_c, &m.g_c}) put(out, *x);
   out.insert(out.end(), {m.peak_q, m.linear->omega_ref(), static_cast<double>(m.steps),
                          static_cast<double>(m.rejected), static_cast<double>(m.newton),
-                         static_cast<double>(m.factorizations), m.wall, m.error_floor});
+                         static_cast<double>(m.factorizations), m.wall, m.error_floor,
+                         m.error_floor_until});
   m.controller.save(&out);
   out.push_back(static_cast<double>(m.contacts->size()));
   m.contacts->save(&out);
@@ -75,7 +76,8 @@ void Marcher::restore(std::span<const double> s) {
   m.factorizations = static_cast<long>(take());
   m.wall = take();
   m.error_floor = take();
-  if (!(m.error_floor >= 0.0 && std::isfinite(m.error_floor)))
+  m.error_floor_until = take();
+  if (!(m.error_floor >= 0.0 && std::isfinite(m.error_floor)) || !std::isfinite(m.error_floor_until))
     throw InputError("checkpoint: the error weights' floor is out of range");
   const size_t nc = detail::StepController::kSavedSize;
   if (k + nc > s.size()) throw InputError("checkpoint: truncated");

@@ -260,14 +260,20 @@ struct Marcher::Impl {
     // The error weights' floor starts at the displacement the initial
     // acceleration gives over one longest step, so that a start from rest under
     // suddenly applied forces is not measured against zero.
-    // In the error weights (not Newton's), with the rotor turning, the floor is at least the motion that acceleration
-    // gives over a radian of the turn, |a| / omega^2 (the size of a response forced
-    // at the speed): a run from rest at a tight tolerance with the error per unit
+    // In the error weights (not Newton's), with the rotor turning, the floor is
+    // the motion that acceleration gives over a radian of the turn, |a| / omega^2
+    // (the size of a response forced at the speed), while the rotor turns that
+    // first radian: a run from rest at a tight tolerance with the error per unit
     // step (error_time) is otherwise measured against a vanishing motion, and its
-    // first steps collapse.
+    // first steps collapse. After it the motion reached (peak_q) is the scale: a
+    // stiff structure's response to a start in contact can be far below
+    // |a| / omega^2 (liner_lobes: 1.1e-5 m against 4e-4 m), and a floor kept for
+    // the whole run loosened its tolerance by that ratio (history error 22x the
+    // tolerance at 1e-4, with the step at dt_max).
     const double a0 = a.lpNorm<Eigen::Infinity>(), w0 = std::abs(instant.omega);
     peak_q = std::max(q.lpNorm<Eigen::Infinity>(), 0.5 * opt.dt_max * opt.dt_max * a0);
     error_floor = w0 > 0.0 && opt.error_time > 0.0 ? a0 / (w0 * w0) : 0.0;
+    error_floor_until = w0 > 0.0 ? t0 + 1.0 / w0 : t0;
   }
 
   // The committed linear force L_n = C_c v + K_c q, which a step by the propagator
@@ -355,6 +361,8 @@ struct Marcher::Impl {
   Eigen::VectorXd q1, v1, a1, err_vec, e_trial;  // err_vec: estimate of the last accepted step
   double peak_q = 0.0;
   double error_floor = 0.0;  // |a(t0)| / omega(t0)^2: the error weights' floor from the start
+  double error_floor_until = 0.0;  // s: ... until the rotor has turned a radian
+  double floor_at(double time) const { return time < error_floor_until ? error_floor : 0.0; }
   std::vector<double> jump_times;      // located discontinuities (sorted), s
   std::vector<AngleMark> jump_angles;  // ... and rotor-angle marks
   double passed = -std::numeric_limits<double>::infinity();  // restarts done up to here

@@ -16,13 +16,17 @@
 //     erosion load scaled by the cubic consumed-liner smoothing chi, the cut depth
 //     delta (for wipeout), and their partials with respect to e_free and phi_c;
 //   - the wear side into the trial state: the tip depth z (from a solve against
-//     the RAW end cell), taken linear in phi along the step, gives each traversed
+//     the RAW cell), taken linear in phi along the step, gives each traversed
 //     portion of cell j the cut (1/dphi_c) * integral of clamp(z - w_j, 0, d0 - w_j)
 //     dphi, pending until the blade leaves the cell, then committed as
 //     w_j <- min(d0, w_j + a). The increment of eq 8 is a cut DEPTH, so wear does not
 //     depend on the step size (PHYSICS.md section 2 shows the literal
 //     "rate x Delta t" reading failing). A point in contact that crosses more than
 //     one cell boundary in a step returns Status::retry ("a cell skipped").
+//     In a step that crosses a cell edge, each portion's depths are solved
+//     against its own cell at the ends of the portion: the incursion ez is
+//     interpolated (kinematics, smooth), not z, whose jump between two cells of
+//     different wear would make the cut of a crossing step O(h).
 // Cells: u = mod(phi_c, 2 pi)/dphi_c, j = floor(u), xi = u - j (one u for both);
 // the next cell is n = j + sign(Omega). Smoothing, on the force only:
 //   linear, last cell:  w_eff = w_j + lambda (w_n - w_j), lambda = clamp((s - 1 + eta)/eta, 0, 1)
@@ -83,6 +87,7 @@ struct LinerCursor {
   double xi = 0.0;       // position in the cell, [0, 1)
   double depth = 0.0;    // tip depth z past the original liner surface, m
   double pending = 0.0;  // cut a accumulated in the cell, m (committed on leaving)
+  double incursion = 0.0;  // ez = e_free - tip wear at the last accepted step, m
   LinerRegime regime = LinerRegime::open;
 };
 
@@ -181,6 +186,9 @@ class LinerTrack {
   Surface surface_at(double phi, double omega, std::span<const double> wear) const;
   // Cut of the portion [u_a, u_b] (cell units) of cell m for z linear in u.
   double portion_cut(double z_a, double z_b, double length, double w) const;
+  // Tip depth z = ez - compression against a raw cell of wear w.
+  Status raw_depth(double ez, double w, const RadialLaw& law, const BladeLawState& state,
+                   double omega, double* z) const;
   LinerTrackParams p_;
   double dphi_ = 0.0, d_tol_ = 0.0;
 };
