@@ -122,7 +122,7 @@ TEST_CASE("a speed ramp's start: the unbalance force's jump is located in time")
   const auto schedule = ramp_speed(100.0, 400.0, 0.02, 0.012345);
   const Eigen::VectorXd zero = Eigen::Vector2d::Zero();
   auto run = [&](double dt_max, bool locate) {
-    Run r = march(model, {unbalance.get()}, *schedule, dt_max, locate, 0.04, zero, zero);
+    Run r = march(model, {unbalance.get()}, *schedule, dt_max, locate, 0.04, zero, zero, 1e-5);
     INFO(r.summary.brief());
     REQUIRE(r.summary.ok());
     return r;
@@ -134,8 +134,11 @@ TEST_CASE("a speed ramp's start: the unbalance force's jump is located in time")
           << located << " of the peak located (" << coarse.summary.discontinuities
           << " restarts), " << smeared << " not located");
   CHECK(coarse.summary.discontinuities == 2);  // the ramp's start and end
-  // The check: the end states at dt_max 2e-4 and 5e-5 (tolerance 1e-6 per unit
-  // step) agree to 5e-9 of the peak; it fails without the location.
+  // The check: the end states at dt_max 2e-4 and 5e-5 (tolerance 1e-5 per unit
+  // step, so that dt_max, not the error, sets the steps: at 1e-6 both runs take the
+  // same steps since the start floor is the response to the initial force, 2.4e-6 m,
+  // not |a0| / omega^2 = 1e-4 m) agree to 5e-9 of the peak (measured 2.0e-9); it
+  // fails without the location (2.3e-8).
   constexpr double kTolerance = 5e-9;
   CHECK(located < kTolerance);
   CHECK_FALSE(smeared < kTolerance);

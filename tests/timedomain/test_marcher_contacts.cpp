@@ -172,12 +172,14 @@ class Hinter final : public Element, public ContactPoints {
 TEST_CASE("the steps follow the elements' step hints") {
   // From t = 0.05 the element asks for 3e-4 s: the marcher takes the deepest
   // ladder step at or below it (dt_max / 8 = 2.5e-4 s), where the error control
-  // alone keeps dt_max.
+  // alone keeps dt_max (the error per step: per unit step at tolerance 1 the
+  // control takes 7e-4 s on this orbit, with the weights' floor at the motion).
   WhirlCase c;
   Hinter hinter(0, 0.05, 3e-4);
   const auto schedule = constant_speed(2.0 * pi * 40.0);
   MarcherOptions o;
   o.tolerance = 1.0;
+  o.error_time = 0.0;
   o.dt_max = 2e-3;
   o.dt_initial = o.dt_max;
   Marcher m(c.model, {&hinter}, *schedule, o);

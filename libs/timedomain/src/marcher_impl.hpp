@@ -6,6 +6,7 @@
 
 #include "rub/timedomain/marcher.hpp"
 #include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -261,18 +262,22 @@ struct Marcher::Impl {
     // acceleration gives over one longest step, so that a start from rest under
     // suddenly applied forces is not measured against zero.
     // In the error weights (not Newton's), with the rotor turning, the floor is
-    // the motion that acceleration gives over a radian of the turn, |a| / omega^2
-    // (the size of a response forced at the speed), while the rotor turns that
-    // first radian: a run from rest at a tight tolerance with the error per unit
-    // step (error_time) is otherwise measured against a vanishing motion, and its
-    // first steps collapse. After it the motion reached (peak_q) is the scale: a
-    // stiff structure's response to a start in contact can be far below
-    // |a| / omega^2 (liner_lobes: 1.1e-5 m against 4e-4 m), and a floor kept for
-    // the whole run loosened its tolerance by that ratio (history error 22x the
-    // tolerance at 1e-4, with the step at dt_max).
+    // the size of the response to the initial force F0 = M a(t0) while the rotor
+    // turns its first radian: |(K + omega^2 M)^-1 F0|, at most |a| / omega^2 (the
+    // response forced at the speed, where inertia rules; F0 / k where stiffness
+    // does). A run from rest at a tight tolerance with the error per unit step
+    // (error_time) is otherwise measured against a vanishing motion (~ a h^2 / 2,
+    // like its error estimate) and its first step collapses (the issue-13 rotor at
+    // 1e-8, at t = 0; the frozen liner's reference at 1e-8 with a floor for dt_max
+    // only). After that radian the motion reached (peak_q) is the scale. Before,
+    // |a| / omega^2 for the whole run: a stiff structure's response to a start in
+    // contact is far below it (liner_lobes: 1.1e-5 m against 4e-4 m; 22x the
+    // tolerance at 1e-4, the step at dt_max); |a| / omega^2 for the first radian
+    // still held tip_contact's error (15 Hz: 11 ms) at 1.1e-4 at 1e-3 and 1e-4 alike,
+    // 3.0e-5 and 4.0e-6 with this floor.
     const double a0 = a.lpNorm<Eigen::Infinity>(), w0 = std::abs(instant.omega);
     peak_q = std::max(q.lpNorm<Eigen::Infinity>(), 0.5 * opt.dt_max * opt.dt_max * a0);
-    error_floor = w0 > 0.0 && opt.error_time > 0.0 ? a0 / (w0 * w0) : 0.0;
+    error_floor = opt.adaptive && w0 > 0.0 && opt.error_time > 0.0 && a0 > 0.0 ? start_scale(w0) : 0.0;
     error_floor_until = w0 > 0.0 ? t0 + 1.0 / w0 : t0;
   }
 
@@ -360,9 +365,21 @@ struct Marcher::Impl {
   bool l_c_stale = false;                 // l_c not computed (see linear_force())
   Eigen::VectorXd q1, v1, a1, err_vec, e_trial;  // err_vec: estimate of the last accepted step
   double peak_q = 0.0;
-  double error_floor = 0.0;  // |a(t0)| / omega(t0)^2: the error weights' floor from the start
+  double error_floor = 0.0;  // start_scale(omega(t0)): the error weights' floor at the start
   double error_floor_until = 0.0;  // s: ... until the rotor has turned a radian
   double floor_at(double time) const { return time < error_floor_until ? error_floor : 0.0; }
+  // |(K + omega^2 M)^-1 F0|_inf with F0 = M a0: the response to the initial force
+  // bounded by both the stiffness (F0 / k) and the inertia at the speed
+  // (|a0| / omega^2); |a0| / omega^2 where the matrix cannot be factorised.
+  double start_scale(double omega) const {
+    const double inertia = a.lpNorm<Eigen::Infinity>() / (omega * omega);
+    Eigen::SparseLU<SparseMatrix> lu;
+    lu.compute(linear->effective(omega * omega, 0.0, 1.0));
+    if (lu.info() != Eigen::Success) return inertia;
+    const Eigen::VectorXd u = lu.solve(Eigen::VectorXd(model.mass() * a));
+    const double x = u.lpNorm<Eigen::Infinity>();
+    return lu.info() == Eigen::Success && std::isfinite(x) ? std::min(x, inertia) : inertia;
+  }
   std::vector<double> jump_times;      // located discontinuities (sorted), s
   std::vector<AngleMark> jump_angles;  // ... and rotor-angle marks
   double passed = -std::numeric_limits<double>::infinity();  // restarts done up to here

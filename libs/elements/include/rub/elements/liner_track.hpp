@@ -4,8 +4,8 @@
 // point (LE, MC or TE) of each of N blades. The track owns its parameters (depth
 // d0, cut law, frictions, density, width, smoothing); what evolves lives in a
 // LinerTrackState: the committed wear w_j in [0, d0] of every cell, one cursor
-// per blade (the cell it is in, where in it, the pending cut, the tip depth at
-// the last accepted step) and the removed volume.
+// per blade (the cell it is in, where in it, the pending cut, the tip depth and
+// the incursion at the last accepted step) and the removed volume.
 //
 // Per blade point and step, evaluate_point() takes the free incursion e_free past
 // the ORIGINAL liner surface (PHYSICS.md section 0; the liner keeps its datum on

@@ -80,7 +80,9 @@ struct MarcherOptions {
   // The error estimate e is measured as the root mean square of
   // e_i / (tolerance (|q_i| + q_ref)), as SUNDIALS' WRMS norm, with q_ref the largest
   // of displacement_scale, the peak |q|_inf so far and dt_max^2 |a(t0)|_inf / 2 (the
-  // motion the initial acceleration gives over one longest step);
+  // motion the initial acceleration gives over one longest step); with error_time > 0
+  // and the rotor turning, also |(K + omega^2 M)^-1 M a(t0)|_inf (at most
+  // |a(t0)|_inf / omega(t0)^2) while the rotor turns its first radian;
   // max_norm_error = true: the largest such ratio instead (stricter).
   bool max_norm_error = false;
   // Error per unit step (tolerance proportionality): the step's weighted error is
@@ -93,9 +95,11 @@ struct MarcherOptions {
   // tolerance^(2/3), until dt_max caps the step). Case files default to the run's
   // duration (`error_time = "duration"`: the tolerance bounds the run's global error);
   // 0.1 s is the library's default for a march whose length it does not know. With
-  // error_time > 0, a step with a contact event or a force jump restarts the
-  // acceleration at its end (M a = F - L); the weighted error always leaves out the
-  // estimate's own round-off (marcher_impl.hpp, error_norm).
+  // error_time > 0, steps in which a contact point opens or closes are judged per
+  // unit step too (and held to dt_event); a step in which a non-smooth force jumps
+  // (force_change) is judged per step. A step with a contact event or a force jump
+  // restarts the acceleration at its end (M a = F - L); the weighted error always
+  // leaves out the estimate's own round-off (marcher_impl.hpp, error_norm).
   double error_time = 0.1;   // s
   // Discontinuities in time (issue 16 item 6): the times and rotor angles that
   // elements (the Discontinuities capability: casing profiles' sharp edges, table
