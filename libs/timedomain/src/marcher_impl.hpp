@@ -6,7 +6,6 @@
 
 #include "rub/timedomain/marcher.hpp"
 #include <Eigen/SparseCholesky>
-#include <Eigen/SparseLU>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -373,12 +372,13 @@ struct Marcher::Impl {
   // (|a0| / omega^2); |a0| / omega^2 where the matrix cannot be factorised.
   double start_scale(double omega) const {
     const double inertia = a.lpNorm<Eigen::Infinity>() / (omega * omega);
-    Eigen::SparseLU<SparseMatrix> lu;
-    lu.compute(linear->effective(omega * omega, 0.0, 1.0));
-    if (lu.info() != Eigen::Success) return inertia;
-    const Eigen::VectorXd u = lu.solve(Eigen::VectorXd(model.mass() * a));
+    const detail::Factorization f(linear->effective(omega * omega, 0.0, 1.0),
+                                  linear->size() <= opt.dense_limit, linear->symmetric(), {});
+    if (!f.ok()) return inertia;
+    Eigen::VectorXd u;
+    f.solve(Eigen::VectorXd(model.mass() * a), u);
     const double x = u.lpNorm<Eigen::Infinity>();
-    return lu.info() == Eigen::Success && std::isfinite(x) ? std::min(x, inertia) : inertia;
+    return std::isfinite(x) ? std::min(x, inertia) : inertia;
   }
   std::vector<double> jump_times;      // located discontinuities (sorted), s
   std::vector<AngleMark> jump_angles;  // ... and rotor-angle marks
