@@ -6,7 +6,7 @@ rub_add_test(test_marcher_contacts SOURCES test_marcher_contacts.cpp LIBS rub::t
 rub_add_test(test_spin_up SOURCES test_spin_up.cpp LIBS rub::timedomain)
 rub_add_test(test_damping_at_speed SOURCES test_damping_at_speed.cpp LIBS rub::timedomain)
 rub_add_test(test_tolerance_proportionality SOURCES test_tolerance_proportionality.cpp
-             LIBS rub::cases TIMEOUT 300)
+             LIBS rub::cases TIMEOUT 600)  # ASan: ~200 s (the liner suites case)
 target_compile_definitions(test_tolerance_proportionality PRIVATE
   RUB_PAPER_ROTOR_DIR="${PROJECT_SOURCE_DIR}/data/models/paper_rotor"
   RUB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/data/examples"

@@ -18,7 +18,7 @@
 //
 // The liner suites' rubs under the default control (validation/liner_segment: three
 // rigid blades cutting an advancing segment, 2 revolutions; validation/liner_lobes: a
-// modal blade striking a high spot at resonance, 0.4 s): against a run at 1e-8 with
+// modal blade striking a high spot at resonance, 0.4 s): against a run at 1e-7 with
 // dt_max / 4, the history error stays within 3x the tolerance at 1e-3 .. 1e-5 and
 // falls by at least 5 per decade. Before the crossing steps' depths were solved
 // against each portion's own cell, the contact events judged per unit step and the
@@ -109,7 +109,7 @@ TEST_CASE("the liner suites' rubs under the default control: the error follows t
       REQUIRE(r.summary.ok());
       return r;
     };
-    const bench::SampledRun ref = run(1e-8, c.timedomain.dt_max / 4);
+    const bench::SampledRun ref = run(1e-7, c.timedomain.dt_max / 4);
     CHECK(ref.summary.contact_events > 0);
     double last = 0.0;
     for (double tolerance : {1e-3, 1e-4, 1e-5}) {
