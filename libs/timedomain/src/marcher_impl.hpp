@@ -261,19 +261,14 @@ struct Marcher::Impl {
     // acceleration gives over one longest step, so that a start from rest under
     // suddenly applied forces is not measured against zero.
     // In the error weights (not Newton's), with the rotor turning, the floor is
-    // the size of the response to the initial force F0 = M a(t0) while the rotor
-    // turns its first radian: |(K + omega^2 M)^-1 F0|, at most |a| / omega^2 (the
-    // response forced at the speed, where inertia rules; F0 / k where stiffness
-    // does). A run from rest at a tight tolerance with the error per unit step
-    // (error_time) is otherwise measured against a vanishing motion (~ a h^2 / 2,
-    // like its error estimate) and its first step collapses (the issue-13 rotor at
-    // 1e-8, at t = 0; the frozen liner's reference at 1e-8 with a floor for dt_max
-    // only). After that radian the motion reached (peak_q) is the scale. Before,
-    // |a| / omega^2 for the whole run: a stiff structure's response to a start in
-    // contact is far below it (liner_lobes: 1.1e-5 m against 4e-4 m; 22x the
-    // tolerance at 1e-4, the step at dt_max); |a| / omega^2 for the first radian
-    // still held tip_contact's error (15 Hz: 11 ms) at 1.1e-4 at 1e-3 and 1e-4 alike,
-    // 3.0e-5 and 4.0e-6 with this floor.
+    // the size of the response to the initial force while the rotor turns its
+    // first radian (start_scale): a run from rest at a tight tolerance with the
+    // error per unit step (error_time) is otherwise measured against a vanishing
+    // motion (~ a h^2 / 2, like its error estimate) and its first step collapses
+    // (the issue-13 rotor at 1e-8). After that radian the motion reached (peak_q)
+    // is the scale: a floor kept longer, or |a| / omega^2 where stiffness rules,
+    // loosens the tolerance by its ratio to the motion (liner_lobes: 4e-4 m
+    // against 1.1e-5 m; README, "The validation cases under the default control").
     const double a0 = a.lpNorm<Eigen::Infinity>(), w0 = std::abs(instant.omega);
     peak_q = std::max(q.lpNorm<Eigen::Infinity>(), 0.5 * opt.dt_max * opt.dt_max * a0);
     error_floor = opt.adaptive && w0 > 0.0 && opt.error_time > 0.0 && a0 > 0.0 ? start_scale(w0) : 0.0;
@@ -367,16 +362,16 @@ struct Marcher::Impl {
   double error_floor = 0.0;  // start_scale(omega(t0)): the error weights' floor at the start
   double error_floor_until = 0.0;  // s: ... until the rotor has turned a radian
   double floor_at(double time) const { return time < error_floor_until ? error_floor : 0.0; }
-  // |(K + omega^2 M)^-1 F0|_inf with F0 = M a0: the response to the initial force
-  // bounded by both the stiffness (F0 / k) and the inertia at the speed
-  // (|a0| / omega^2); |a0| / omega^2 where the matrix cannot be factorised.
+  // |(K + omega^2 M)^-1 F0|_inf with F0 = F - L = M a0 (start_forces): the response
+  // to the initial force bounded by both the stiffness (F0 / k) and the inertia at
+  // the speed (|a0| / omega^2); |a0| / omega^2 where the matrix cannot be factorised.
   double start_scale(double omega) const {
     const double inertia = a.lpNorm<Eigen::Infinity>() / (omega * omega);
     const detail::Factorization f(linear->effective(omega * omega, 0.0, 1.0),
                                   linear->size() <= opt.dense_limit, linear->symmetric(), {});
     if (!f.ok()) return inertia;
     Eigen::VectorXd u;
-    f.solve(Eigen::VectorXd(model.mass() * a), u);
+    f.solve(f_c - l_c, u);
     const double x = u.lpNorm<Eigen::Infinity>();
     return std::isfinite(x) ? std::min(x, inertia) : inertia;
   }
